@@ -1,0 +1,81 @@
+// The case file and the law file (DESIGN.md), as plain structs with their defaults. The defaults
+// are documented once, in README.md ("Case file"); keep both in step.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "laws/material.hpp"
+
+namespace cdem {
+
+struct SpecimenConfig {
+  std::string shape = "box";                    // box | cylinder | mesh | packing
+  std::array<double, 3> size{0.45, 0.20, 0.20};  // box: x (loading axis), y, z; m
+  double diameter = 0.16;                       // cylinder, m
+  double height = 0.32;                         // cylinder (along x), m
+  std::string file;                             // mesh or packing file, resolved against the case folder
+  double tets_per_width = 4;                    // mesh density across the smallest width
+  std::optional<double> element_size;           // m; overrides tets_per_width when given
+  double radius_ratio = 3;                      // rmax / rmin
+  double platen_thickness = 0.025;              // m, DEs within this distance of each x end
+  double coordination = 12;                     // target mean number of links per DE
+  std::uint64_t seed = 1;
+};
+
+struct TestConfig {
+  std::vector<std::string> types{"compression"};  // compression | tension | elastic
+  double strain_rate = 0.05;                      // 1/s, platens at +-rate*L/2
+  double post_peak_stress_ratio = 0.3;            // stop when stress < ratio * peak after the peak
+  double max_strain = 0.01;                       // stop at this axial strain
+};
+
+struct TargetsConfig {
+  std::optional<double> young_modulus, poisson_ratio, compressive_strength, tensile_strength, ductility_D05;
+};
+
+struct OutputConfig {
+  double vtk_every_strain = 5.0e-4;
+};
+
+struct SolverConfig {
+  double local_damping = 0.2;      // Cundall lambda_d (MODEL.md 1.8, 2)
+  double time_step_safety = 0.6;   // s, fraction of the critical step incl. rotation
+  double verlet_skin = 0.1;        // contact-detection skin, as a fraction of the mean radius
+};
+
+struct Case {
+  std::string file;  // the case file, as given
+  SpecimenConfig specimen;
+  Material material;
+  TestConfig test;
+  TargetsConfig targets;
+  OutputConfig output;
+  SolverConfig solver;
+};
+
+// One segment of a law path: the total motion, applied in `steps` equal increments.
+struct LawSegment {
+  Vec3 translate_b;  // m
+  Vec3 rotate_a;     // rad, rotation vector
+  Vec3 rotate_b;     // rad
+  int steps = 1;
+};
+
+struct LawCase {
+  std::string file;
+  double radius_a = 0.006, radius_b = 0.006, gap = 0;  // m
+  std::string link = "cohesive";                       // cohesive | contact
+  Material material;
+  std::vector<LawSegment> path;  // `repeat` blocks already expanded, in order
+};
+
+// Parse and validate; `overrides` are "key.path=value" strings (--set), applied before validation.
+// Throws InputError naming the file, the line, the key and what was expected.
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+LawCase load_law_case(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace cdem

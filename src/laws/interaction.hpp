@@ -1,0 +1,72 @@
+// Plain data that the interaction laws read and write: one pair's kinematics, its constants, its
+// history, and the actions it returns. The laws know nothing about the solver (DESIGN.md).
+#pragma once
+#include <cstdint>
+
+#include "core/vec3.hpp"
+
+namespace cdem {
+
+enum class InteractionState : std::uint8_t {
+  none,     // no interaction (a contact pair that is apart)
+  intact,   // cohesive link, never past the tensile peak
+  damaged,  // cohesive link on the softening branch or its secant (Kn2 < Kn)
+  broken,   // former cohesive link: compression and friction only (MODEL.md 1.5)
+  contact,  // frictional contact between a never-linked pair (MODEL.md 1.6)
+};
+
+enum class FailureMode : std::uint8_t { none, tensile, shear };
+
+const char* to_string(InteractionState s);
+
+// Constants of one interaction, fixed when it is created (Eqs. 2, 10-12).
+struct InteractionConstants {
+  double normal_stiffness = 0;   // Kn, N/m
+  double shear_stiffness = 0;    // Ks, N/m
+  double rolling_stiffness = 0;  // Kr, N.m/rad
+  double plastic_moment = 0;     // Mplas, N.m
+  double interaction_area = 0;   // Sint = pi min(Ra,Rb)^2, m^2
+  double initial_distance = 0;   // D_init, m (the stress-free distance of a link; Ra+Rb for a contact)
+};
+
+// Settings shared by every interaction of one material.
+struct LawSettings {
+  double tension_cutoff = 0;        // T, Pa
+  double cohesion = 0;              // C0, Pa
+  double softening = 0;             // zeta
+  double tan_friction_cohesive = 0; // tan(Phi_i)
+  double tan_friction_contact = 0;  // tan(Phi_c)
+  bool mtl_enabled = true;
+  bool carry_rolling_frame = true;  // RollingFrame::carried
+};
+
+// What an interaction remembers between steps. Vectors are in the global frame.
+struct InteractionHistory {
+  Vec3 shear_force;            // Fs, the tangential force on b, N
+  Vec3 normal;                 // n at the previous step (zero: not yet evaluated)
+  Vec3 rolling_angle;          // theta_r, total rolling vector, rad
+  Vec3 plastic_rolling_angle;  // theta_p, irreversible rolling vector, rad (kept normal to n)
+  double max_opening = 0;      // kappa, the largest D - D_init reached, m
+  InteractionState state = InteractionState::none;
+  FailureMode failure = FailureMode::none;
+};
+
+// The kinematics of a pair at time t: positions at t, mid-step velocities (t - dt/2).
+struct PairKinematics {
+  Vec3 position_a, position_b;
+  double radius_a = 0, radius_b = 0;
+  Vec3 velocity_a, velocity_b;
+  Vec3 angular_velocity_a, angular_velocity_b;
+  double dt = 0;
+};
+
+// What an interaction does to its two spheres. The force on a is -force_b.
+struct PairActions {
+  Vec3 force_b;              // F = Fn n + Fs on b, N
+  Vec3 torque_a, torque_b;   // from the forces at the contact point and from the MTL, N.m
+  Vec3 rolling_moment;       // Mr, the MTL moment on b (the moment on a is -Mr), N.m
+  double normal_force = 0;   // Fn, positive in compression, N
+  bool broke_now = false;    // the link broke during this evaluation
+};
+
+}  // namespace cdem
