@@ -1,0 +1,116 @@
+// load_case: the case file of DESIGN.md "Case file", checked key by key.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/case.hpp"
+#include "io/material_section.hpp"
+#include "io/yaml_schema.hpp"
+
+namespace cdem {
+
+namespace {
+
+using yaml::Range;
+
+// A path in the case, taken relative to the case file's folder (absolute paths stay as they are).
+std::string resolve(const std::string& case_file, const std::string& file) {
+  const std::filesystem::path p = std::filesystem::path(case_file).parent_path() / file;
+  return p.lexically_normal().string();
+}
+
+SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
+  SpecimenConfig s;
+  m.get("shape", s.shape, {"box", "cylinder", "mesh", "packing"});
+  m.get("size", s.size, Range::gt(0));
+  m.get("diameter", s.diameter, Range::gt(0));
+  m.get("height", s.height, Range::gt(0));
+  if (m.get("file", s.file)) {
+    if (s.file.empty()) m.fail("file", "expected a file name, got ''");
+    s.file = resolve(case_file, s.file);
+  }
+  m.get("tets_per_width", s.tets_per_width, Range::ge(1));
+  m.get("element_size", s.element_size, Range::gt(0));
+  m.get("radius_ratio", s.radius_ratio, Range::ge(1));
+  m.get("platen_thickness", s.platen_thickness, Range::ge(0));
+  m.get("coordination", s.coordination, Range::gt(0));
+  m.get("seed", s.seed);
+  m.done();
+
+  if (s.shape == "mesh" || s.shape == "packing") {
+    const char* what = s.shape == "mesh" ? "a Gmsh mesh or geometry file" : "a CSV file of x,y,z,r";
+    if (s.file.empty()) m.fail("file", fmt::format("missing: shape {} needs {}", s.shape, what));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(s.file, ec))
+      m.fail("file", fmt::format("expected {}, but '{}' is not a file (paths are relative to the case file's folder)",
+                                 what, s.file));
+  }
+  return s;
+}
+
+TestConfig read_test(yaml::Map m) {
+  TestConfig t;
+  m.get("type", t.types, {"compression", "tension", "elastic"});
+  m.get("strain_rate", t.strain_rate, Range::gt(0));
+  yaml::Map stop = m.section("stop");
+  stop.get("post_peak_stress_ratio", t.post_peak_stress_ratio, Range::in("()", 0, 1));
+  stop.get("max_strain", t.max_strain, Range::gt(0));
+  stop.done();
+  m.done();
+  return t;
+}
+
+TargetsConfig read_targets(yaml::Map m) {
+  TargetsConfig t;
+  m.get("young_modulus", t.young_modulus, Range::gt(0));
+  m.get("poisson_ratio", t.poisson_ratio, Range::in("[)", 0, 0.5));
+  m.get("compressive_strength", t.compressive_strength, Range::gt(0));
+  m.get("tensile_strength", t.tensile_strength, Range::gt(0));
+  m.get("ductility_D05", t.ductility_D05, Range::gt(0));
+  m.done();
+  return t;
+}
+
+OutputConfig read_output(yaml::Map m) {
+  OutputConfig o;
+  m.get("vtk_every_strain", o.vtk_every_strain, Range::gt(0));
+  m.done();
+  return o;
+}
+
+SolverConfig read_solver(yaml::Map m) {
+  SolverConfig s;
+  m.get("local_damping", s.local_damping, Range::in("[)", 0, 1));
+  m.get("time_step_safety", s.time_step_safety, Range::in("(]", 0, 1));
+  m.get("verlet_skin", s.verlet_skin, Range::gt(0));
+  m.done();
+  return s;
+}
+
+}  // namespace
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  const yaml::Document doc(path, "case", overrides);
+  yaml::Map root = doc.root();
+  yaml::Map specimen = root.section("specimen");
+  yaml::Map material = root.section("material");
+  yaml::Map test = root.section("test");
+  yaml::Map targets = root.section("targets");
+  yaml::Map output = root.section("output");
+  yaml::Map solver = root.section("solver");
+  root.done();  // a misspelt section first: its keys would otherwise be silently ignored
+
+  Case c;
+  c.file = path;
+  c.specimen = read_specimen(specimen, path);
+  c.material = read_material(material);
+  c.test = read_test(test);
+  c.targets = read_targets(targets);
+  c.output = read_output(output);
+  c.solver = read_solver(solver);
+  return c;
+}
+
+}  // namespace cdem

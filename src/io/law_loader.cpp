@@ -1,0 +1,88 @@
+// load_law_case: the law file of DESIGN.md "Law file"; repeat blocks are expanded here.
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/case.hpp"
+#include "io/material_section.hpp"
+#include "io/yaml_schema.hpp"
+
+namespace cdem {
+
+namespace {
+
+using yaml::Range;
+
+// An expanded path longer than this is surely a mistake (nested repeats), and would exhaust memory.
+constexpr std::size_t max_segments = 1'000'000;
+
+void read_pair(yaml::Map m, LawCase& law) {
+  m.get("radius_a", law.radius_a, Range::gt(0));
+  m.get("radius_b", law.radius_b, Range::gt(0));
+  m.get("gap", law.gap);
+  m.get("link", law.link, {"cohesive", "contact"});
+  m.done();
+  const double min_gap = -std::min(law.radius_a, law.radius_b);
+  if (!(law.gap > min_gap))
+    m.fail("gap", fmt::format("expected a number > -min(radius_a, radius_b) = {:g}, got {:g}", min_gap, law.gap));
+}
+
+// Appends the segments of `list` (a sequence at key path `path`) to `out`, repeats expanded in order.
+void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, std::vector<LawSegment>& out) {
+  if (list.size() == 0) doc.fail(yaml::mark_of(list), path, "expected a non-empty list of segments, got an empty list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    yaml::Map seg(doc, item, fmt::format("{}[{}]", path, i), yaml::mark_of(list));
+    if (!seg.has("repeat") && !seg.has("path")) {
+      LawSegment s;
+      seg.get("translate_b", s.translate_b);
+      seg.get("rotate_a", s.rotate_a);
+      seg.get("rotate_b", s.rotate_b);
+      const bool has_steps = seg.get("steps", s.steps, Range::ge(1));
+      seg.done();  // a misspelt key before the "missing" it causes
+      if (!has_steps) seg.fail("steps", "missing: expected an integer >= 1");
+      out.push_back(s);
+      continue;
+    }
+    for (const char* motion : {"translate_b", "rotate_a", "rotate_b", "steps"})
+      if (seg.has(motion))
+        seg.fail(motion,
+                 "not allowed beside repeat (a segment is either {translate_b, rotate_a, rotate_b, steps} "
+                 "or {repeat, path})");
+    int times = 1;
+    const bool has_repeat = seg.get("repeat", times, Range::ge(1));
+    const YAML::Node body_list = seg.list("path");
+    seg.done();
+    if (!has_repeat) seg.fail("repeat", "missing: a block with a path needs repeat: K");
+    if (!body_list.IsDefined()) seg.fail("path", "missing: expected the list of segments to repeat");
+    std::vector<LawSegment> body;
+    expand(doc, body_list, seg.path_of("path"), body);
+    if (body.size() * static_cast<std::size_t>(times) > max_segments - out.size())
+      seg.fail("repeat", fmt::format("the path expands to more than {} segments", max_segments));
+    for (int k = 0; k < times; ++k) out.insert(out.end(), body.begin(), body.end());
+  }
+}
+
+}  // namespace
+
+LawCase load_law_case(const std::string& path, const std::vector<std::string>& overrides) {
+  const yaml::Document doc(path, "law", overrides);
+  yaml::Map root = doc.root();
+  yaml::Map pair = root.section("pair");
+  yaml::Map material = root.section("material");
+  const YAML::Node segments = root.list("path");
+  root.done();
+
+  LawCase law;
+  law.file = path;
+  read_pair(pair, law);
+  law.material = read_material(material);
+  if (!segments.IsDefined()) root.fail("path", "missing: expected a non-empty list of segments");
+  expand(doc, segments, "path", law.path);
+  return law;
+}
+
+}  // namespace cdem

@@ -1,0 +1,51 @@
+#include "io/material_section.hpp"
+
+#include <string>
+
+#include <fmt/format.h>
+
+namespace cdem {
+
+Material read_material(yaml::Map m) {
+  using yaml::Range;
+  Material mat;
+
+  yaml::Map mtl = m.section("mtl");
+  mtl.get("enabled", mat.mtl.enabled);
+  mtl.get("beta_r", mat.mtl.beta_r, Range::ge(0));
+  mtl.get("eta", mat.mtl.eta, Range::ge(0));
+  std::string frame;
+  if (mtl.get("frame", frame, {"carried", "paper_literal"}))
+    mat.mtl.frame = frame == "carried" ? RollingFrame::carried : RollingFrame::paper_literal;
+  mtl.done();
+
+  // The coefficients belong to the packing and differ with and without the MTL (Eq. 4, Table 4).
+  mat.micro_macro = paper_micro_macro(mat.mtl.enabled);
+  yaml::Map mm = m.section("micro_macro");
+  mm.get("alpha", mat.micro_macro.alpha, Range::gt(0));
+  mm.get("beta", mat.micro_macro.beta, Range::gt(0));
+  mm.get("gamma", mat.micro_macro.gamma, Range::gt(0));
+  mm.done();
+
+  m.get("young_modulus", mat.young_modulus, Range::gt(0));
+  const bool nu_given = m.get("poisson_ratio", mat.poisson_ratio);
+  m.get("density", mat.density, Range::gt(0));
+  m.get("tension_cutoff", mat.tension_cutoff, Range::gt(0));
+  m.get("cohesion", mat.cohesion, Range::ge(0));
+  m.get("softening", mat.softening, Range::ge(0));
+  m.get("friction_angle_cohesive", mat.friction_angle_cohesive, Range::in("[)", 0, 90));
+  m.get("friction_angle_contact", mat.friction_angle_contact, Range::in("[)", 0, 90));
+  m.done();
+
+  // Eq. 2: Ks/Kn = (1 - alpha nu) / (1 + nu), so Ks >= 0 needs nu < 1/alpha.
+  const double nu_max = 1.0 / mat.micro_macro.alpha;
+  if (!(mat.poisson_ratio >= 0 && mat.poisson_ratio < nu_max)) {
+    const std::string got =
+        nu_given ? m.value("poisson_ratio").Scalar() : fmt::format("{:g} (the default)", mat.poisson_ratio);
+    m.fail("poisson_ratio",
+           fmt::format("expected a number in [0, 1/alpha = {:.4g}) (Ks >= 0 needs nu < 1/alpha), got {}", nu_max, got));
+  }
+  return mat;
+}
+
+}  // namespace cdem
