@@ -1,0 +1,36 @@
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "app/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case.hpp"
+#include "lab/law_driver.hpp"
+
+namespace cdem {
+
+void add_law_command(CLI::App& app) {
+  struct Options {
+    std::string file, out_dir;
+    CommonOptions common;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("law", "Drive ONE interaction (two spheres) along a prescribed relative motion "
+                                            "and write DIR/law.csv (DESIGN.md \"Law file\")");
+  cmd->add_option("LAW.yaml", opt->file, "Law file: pair, material, path")->required();
+  cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
+  add_common_options(*cmd, opt->common);
+  cmd->callback([opt] {
+    apply_threads(opt->common);
+    const LawCase law = load_law_case(opt->file, opt->common.overrides);
+    const auto rows = drive_law(law);
+    ensure_directory(opt->out_dir);
+    write_file_atomically(opt->out_dir + "/law.csv", law_csv(rows));
+    const LawRow& last = rows.back();
+    fmt::print("law: {} steps, final state {}, Fn = {:.6g} N, |Fs| = {:.6g} N, |M| = {:.6g} N.m -> {}/law.csv\n",
+               last.step, to_string(last.state), last.normal_force, norm(last.shear_force),
+               norm(last.rolling_moment), opt->out_dir);
+  });
+}
+
+}  // namespace cdem

@@ -1,0 +1,108 @@
+#include "assembly/assembly.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/pair_search.hpp"
+#include "laws/stiffness.hpp"
+
+namespace cdem {
+namespace {
+
+constexpr double max_lambda = 3.0;
+
+struct Bounds {
+  Vec3 lo, hi;
+};
+
+Bounds sphere_bounds(const SpherePacking& s) {
+  Bounds b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = std::min(b.lo[k], s.centre[i][k] - s.radius[i]);
+      b.hi[k] = std::max(b.hi[k], s.centre[i][k] + s.radius[i]);
+    }
+  return b;
+}
+
+// Smallest lambda whose link count reaches the target, by bisection on the sorted D/(Ra+Rb).
+double find_lambda(const std::vector<double>& sorted_ratio, std::size_t n_spheres, double target_z) {
+  auto z_at = [&](double lambda) {
+    const auto count = std::upper_bound(sorted_ratio.begin(), sorted_ratio.end(), lambda) - sorted_ratio.begin();
+    return 2.0 * static_cast<double>(count) / static_cast<double>(n_spheres);
+  };
+  double lo = 0, hi = max_lambda;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (z_at(mid) >= target_z ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
+
+double Assembly::volume() const {
+  return (box_max.x - box_min.x) * (box_max.y - box_min.y) * (box_max.z - box_min.z);
+}
+
+Assembly assemble(const SpherePacking& packing, const Material& material, const AssemblyOptions& options) {
+  const std::size_t n = packing.size();
+  if (n < 2) throw InputError(fmt::format("the packing has {} sphere(s): at least 2 are needed", n));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(packing.radius[i] > 0) || !is_finite(packing.centre[i]))
+      throw InputError(fmt::format("sphere {} of the packing has radius {} or a non-finite centre", i, packing.radius[i]));
+
+  Assembly out;
+  out.spheres = packing;
+  const auto candidates = sphere_pairs_within(packing.centre, packing.radius, max_lambda, 0.0);
+  std::vector<double> ratio(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    ratio[k] = candidates[k].distance / (packing.radius[candidates[k].a] + packing.radius[candidates[k].b]);
+  std::vector<double> sorted_ratio = ratio;
+  std::sort(sorted_ratio.begin(), sorted_ratio.end());
+  if (2.0 * static_cast<double>(sorted_ratio.size()) / static_cast<double>(n) < options.coordination)
+    throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
+                                 "reaches Z = {:.2f}); lower it or use a denser packing",
+                                 options.coordination, max_lambda, 2.0 * sorted_ratio.size() / n));
+  out.lambda = find_lambda(sorted_ratio, n, options.coordination);
+
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (ratio[k] > out.lambda) continue;
+    const SpherePair& p = candidates[k];
+    out.links.push_back({p.a, p.b});
+    out.constants.push_back(interaction_constants(packing.radius[p.a], packing.radius[p.b], p.distance, material));
+  }
+  out.coordination = 2.0 * static_cast<double>(out.links.size()) / static_cast<double>(n);
+
+  const Bounds b = sphere_bounds(packing);
+  out.box_min = b.lo;
+  out.box_max = b.hi;
+  double solid = 0, r_max = 0;
+  for (double r : packing.radius) {
+    solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    r_max = std::max(r_max, r);
+  }
+  out.compactness = solid / out.volume();
+
+  // Interior: centres farther than 2 rmax from every face of the box (surface DEs lack neighbours).
+  std::vector<int> degree(n, 0);
+  for (const auto& l : out.links) ++degree[l[0]], ++degree[l[1]];
+  double interior_links = 0, interior_count = 0;
+  out.group.assign(n, specimen_group);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& c = packing.centre[i];
+    bool interior = true;
+    for (int k = 0; k < 3; ++k) interior = interior && c[k] - b.lo[k] > 2 * r_max && b.hi[k] - c[k] > 2 * r_max;
+    if (interior) interior_links += degree[i], interior_count += 1;
+    if (c.x < b.lo.x + options.platen_thickness) out.group[i] = platen_low_x;
+    else if (c.x > b.hi.x - options.platen_thickness) out.group[i] = platen_high_x;
+  }
+  out.coordination_interior = interior_count > 0 ? interior_links / interior_count : 0.0;
+  return out;
+}
+
+}  // namespace cdem

@@ -1,0 +1,54 @@
+#include "core/pair_search.hpp"
+
+#include <algorithm>
+#include <nanoflann.hpp>
+
+namespace cdem {
+namespace {
+
+struct CentreCloud {
+  const std::vector<Vec3>& points;
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][static_cast<int>(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+using CentreTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentreCloud>,
+                                                       CentreCloud, 3, std::uint32_t>;
+
+}  // namespace
+
+std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                                            double scale, double pad) {
+  const std::size_t n = centres.size();
+  if (n < 2) return {};
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  CentreCloud cloud{centres};
+  CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::vector<std::vector<SpherePair>> per_sphere(n);
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, double>> found;
+    nanoflann::SearchParams params(0, 0.0f, false);
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double reach = scale * (radii[i] + r_max) + pad;
+      const double query[3] = {centres[i].x, centres[i].y, centres[i].z};
+      found.clear();
+      tree.radiusSearch(query, reach * reach, found, params);
+      auto& out = per_sphere[i];
+      for (const auto& [j, d2] : found) {
+        if (j <= i) continue;
+        const double d = norm(centres[j] - centres[i]);
+        if (d <= scale * (radii[i] + radii[j]) + pad) out.push_back({static_cast<std::uint32_t>(i), j, d});
+      }
+      std::sort(out.begin(), out.end(), [](const SpherePair& p, const SpherePair& q) { return p.b < q.b; });
+    }
+  }
+  std::vector<SpherePair> pairs;
+  for (auto& v : per_sphere) pairs.insert(pairs.end(), v.begin(), v.end());
+  return pairs;
+}
+
+}  // namespace cdem

@@ -1,0 +1,21 @@
+// Neighbour pairs of a set of spheres, found with a k-d tree (nanoflann). Shared by the assembly
+// (links within lambda (Ra + Rb)) and the solver (Verlet list of contact candidates).
+#pragma once
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace cdem {
+
+struct SpherePair {
+  std::uint32_t a, b;  // a < b
+  double distance;
+};
+
+// Every pair with D <= scale (Ra + Rb) + pad, sorted by (a, b): deterministic.
+std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                                            double scale, double pad);
+
+}  // namespace cdem

@@ -1,0 +1,40 @@
+#include "lab/uniaxial_setup.hpp"
+
+#include <numeric>
+
+namespace cdem {
+
+UniaxialGeometry uniaxial_geometry(const Assembly& a, double platen_thickness) {
+  const Vec3 size = a.box_max - a.box_min;
+  return {size.x - 2 * platen_thickness, size.y * size.z};
+}
+
+SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
+  const auto& r = a.spheres.radius;
+  const double r_mean = std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
+  SolverOptions o;
+  o.local_damping = config.local_damping;
+  o.time_step_safety = config.time_step_safety;
+  o.verlet_skin = config.verlet_skin * r_mean;
+  return o;
+}
+
+Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirection direction) {
+  const double rho = c.material.density / a.compactness;
+  Particles p;
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
+  InteractionList links;
+  InteractionHistory intact;
+  intact.state = InteractionState::intact;
+  for (std::size_t k = 0; k < a.links.size(); ++k) links.add(a.links[k][0], a.links[k][1], a.constants[k], intact);
+
+  const double speed = 0.5 * c.test.strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
+  const double sign = direction == LoadDirection::compression ? 1.0 : -1.0;
+  VelocityGroup low, high;
+  low.velocity = {sign * speed, 0, 0};
+  high.velocity = {-sign * speed, 0, 0};
+  for (VelocityGroup* g : {&low, &high}) g->prescribe[1] = g->prescribe[2] = false;
+  return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high});
+}
+
+}  // namespace cdem

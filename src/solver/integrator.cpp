@@ -1,0 +1,48 @@
+#include "solver/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cdem {
+namespace {
+
+// One component: the damped acceleration update of a free degree of freedom.
+inline double damped_rate(double load, double rate, double inv_mass, double dt, double damping) {
+  const double on_step = rate + 0.5 * dt * load * inv_mass;
+  const double sign = on_step > 0 ? 1.0 : (on_step < 0 ? -1.0 : 0.0);
+  return rate + dt * (load - damping * std::abs(load) * sign) * inv_mass;
+}
+
+}  // namespace
+
+StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
+                              double local_damping) {
+  const long n = static_cast<long>(p.size());
+  double max_travel = 0, max_rotation = 0;
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite)
+  for (long i = 0; i < n; ++i) {
+    const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
+    const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
+    Vec3& v = p.velocity[i];
+    Vec3& w = p.angular_velocity[i];
+    for (int k = 0; k < 3; ++k) {
+      if (g && g->prescribe[k])
+        v[k] = ramp * g->velocity[k];
+      else
+        v[k] = damped_rate(p.force[i][k], v[k], inv_m, dt, local_damping);
+      if (g && g->fix_rotation)
+        w[k] = 0;
+      else
+        w[k] = damped_rate(p.torque[i][k], w[k], inv_i, dt, local_damping);
+    }
+    p.position[i] += dt * v;
+    p.rotation[i] += dt * w;
+    max_travel = std::max(max_travel, norm(v) * dt / p.radius[i]);
+    max_rotation = std::max(max_rotation, norm(w) * dt);
+    finite = finite && is_finite(v) && is_finite(w) && is_finite(p.position[i]);
+  }
+  return {max_travel, max_rotation, finite};
+}
+
+}  // namespace cdem

@@ -1,0 +1,21 @@
+// Explicit leapfrog for rigid spheres with Cundall local damping (MODEL.md 1.8).
+#pragma once
+#include <vector>
+
+#include "solver/particles.hpp"
+
+namespace cdem {
+
+struct StepMotion {
+  double max_relative_travel = 0;  // max |v| dt / R over the particles
+  double max_rotation = 0;         // max |omega| dt, rad
+  bool finite = true;              // no NaN or infinity appeared
+};
+
+// v+ = v- + dt F/m, x += dt v+, omega+ = omega- + dt T/I, with the local damping
+// F_k <- F_k - lambda_d |F_k| sign(v_k) per component, v_k taken on-step (v- + dt/2 F/m, as YADE).
+// Prescribed components of a velocity group are set to ramp * group velocity instead.
+StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
+                              double local_damping);
+
+}  // namespace cdem

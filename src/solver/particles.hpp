@@ -1,0 +1,37 @@
+// Rigid spheres with 6 degrees of freedom, as structure-of-arrays in contiguous memory.
+// A domain owns its particles by index; nothing here is global, so a domain decomposition can
+// hold one Particles per rank.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace cdem {
+
+struct Particles {
+  std::vector<Vec3> position;          // x at time t, m
+  std::vector<Vec3> initial_position;  // x at t = 0 (displacement = position - initial_position)
+  std::vector<Vec3> velocity;          // v at t - dt/2, m/s
+  std::vector<Vec3> angular_velocity;  // omega at t - dt/2, rad/s
+  std::vector<Vec3> rotation;          // accumulated rotation vector (sum of omega dt), rad
+  std::vector<Vec3> force;             // sum of interaction forces at t, N
+  std::vector<Vec3> torque;            // sum of interaction torques at t, N.m
+  std::vector<double> radius;          // R, m
+  std::vector<double> mass;            // m = rho (4/3) pi R^3, kg
+  std::vector<double> inertia;         // I = (2/5) m R^2, kg.m^2
+  std::vector<std::uint8_t> group;     // 0: free; k > 0: velocity group k (platens)
+
+  std::size_t size() const { return position.size(); }
+  // Appends a sphere at rest of density rho (kg/m^3).
+  void add(const Vec3& centre, double r, double rho, std::uint8_t group_id = 0);
+};
+
+// A group of particles whose velocity is prescribed (MODEL.md 1.8; the platens of the lab).
+struct VelocityGroup {
+  Vec3 velocity;                        // the full-rate velocity, m/s
+  bool prescribe[3] = {true, true, true};  // which translation components are imposed
+  bool fix_rotation = false;            // angular velocity held at zero
+};
+
+}  // namespace cdem

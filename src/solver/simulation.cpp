@@ -1,0 +1,249 @@
+#include "solver/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/pair_search.hpp"
+#include "laws/energy.hpp"
+#include "laws/interaction_law.hpp"
+#include "laws/stiffness.hpp"
+#include "solver/integrator.hpp"
+#include "solver/time_step.hpp"
+
+namespace cdem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The link partners of each particle, for excluding linked pairs from the contact candidates.
+bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i, std::uint32_t j) {
+  for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
+    const std::uint32_t k = adj.entry[e] >> 1;
+    if (links.a[k] == j || links.b[k] == j) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Simulation::Simulation(Particles particles, InteractionList links, const Material& material,
+                       SolverOptions options, std::vector<VelocityGroup> groups)
+    : particles_(std::move(particles)),
+      links_(std::move(links)),
+      material_(material),
+      settings_(law_settings(material)),
+      options_(options),
+      groups_(std::move(groups)) {
+  for (auto& h : links_.history)
+    if (h.state == InteractionState::none) h.state = InteractionState::intact;
+  for (std::uint8_t g : particles_.group)
+    if (g > groups_.size())
+      throw InputError(fmt::format("particle group {} has no velocity group (only {} defined)", g, groups_.size()));
+  link_adjacency_.build(particles_.size(), links_);
+  if (options_.detect_contacts)
+    rebuild_candidates();
+  else
+    candidate_adjacency_.build(particles_.size(), candidates_);
+  refresh_time_step();
+  dt_previous_ = dt_;
+}
+
+void Simulation::set_fixed_time_step(double dt) {
+  dt_fixed_ = dt;
+  refresh_time_step();
+}
+
+void Simulation::refresh_time_step() {
+  const InteractionList* lists[] = {&links_, &candidates_};
+  dt_critical_ = cdem::critical_time_step(particles_, lists, 2, settings_.mtl_enabled);
+  if (!std::isfinite(dt_critical_)) dt_critical_ = 0;
+  dt_ = dt_fixed_ > 0 ? dt_fixed_ : options_.time_step_safety * dt_critical_;
+  if (!(dt_ > 0))
+    throw RunError("no time step: no particle is loaded by any interaction (an empty or unlinked specimen?)");
+  steps_since_refresh_ = 0;
+}
+
+bool Simulation::verlet_needs_rebuild() const {
+  const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
+  const long n = static_cast<long>(particles_.size());
+  int rebuild = 0;
+#pragma omp parallel for schedule(static) reduction(| : rebuild)
+  for (long i = 0; i < n; ++i)
+    rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
+  return rebuild != 0;
+}
+
+void Simulation::rebuild_candidates() {
+  const auto pairs = sphere_pairs_within(particles_.position, particles_.radius, 1.0, options_.verlet_skin);
+  InteractionList next;
+  std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
+  for (const SpherePair& p : pairs) {
+    if (linked(link_adjacency_, links_, p.a, p.b)) continue;
+    while (old < candidates_.size() &&
+           (candidates_.a[old] < p.a || (candidates_.a[old] == p.a && candidates_.b[old] < p.b)))
+      ++old;
+    const bool kept = old < candidates_.size() && candidates_.a[old] == p.a && candidates_.b[old] == p.b;
+    const double ra = particles_.radius[p.a], rb = particles_.radius[p.b];
+    next.add(p.a, p.b, kept ? candidates_.constants[old] : interaction_constants(ra, rb, ra + rb, material_),
+             kept ? candidates_.history[old] : InteractionHistory{});
+  }
+  candidates_ = std::move(next);
+  candidate_adjacency_.build(particles_.size(), candidates_);
+  position_at_build_ = particles_.position;
+}
+
+void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear,
+                          std::uint64_t& created) {
+  const long m = static_cast<long>(list.size());
+  const Particles& p = particles_;
+  const double dt = dt_previous_;
+  std::uint64_t n_tensile = 0, n_shear = 0, n_created = 0;
+#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created)
+  for (long k = 0; k < m; ++k) {
+    const std::uint32_t ia = list.a[k], ib = list.b[k];
+    InteractionHistory& h = list.history[k];
+    if (h.state == InteractionState::none) {  // an apart candidate: skip the law unless touching
+      const double reach = p.radius[ia] + p.radius[ib];
+      if (norm2(p.position[ib] - p.position[ia]) > reach * reach) {
+        list.force_b[k] = list.torque_a[k] = list.torque_b[k] = Vec3{};
+        continue;
+      }
+    }
+    const PairKinematics kin{p.position[ia], p.position[ib], p.radius[ia], p.radius[ib], p.velocity[ia],
+                             p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
+    const bool was_apart = h.state == InteractionState::none;
+    const PairActions act = evaluate_interaction(kin, list.constants[k], settings_, h);
+    list.force_b[k] = act.force_b;
+    list.torque_a[k] = act.torque_a;
+    list.torque_b[k] = act.torque_b;
+    if (act.broke_now) (h.failure == FailureMode::tensile ? n_tensile : n_shear) += 1;
+    if (was_apart && h.state == InteractionState::contact) ++n_created;
+  }
+  tensile += n_tensile;
+  shear += n_shear;
+  created += n_created;
+}
+
+void Simulation::gather() {
+  const long n = static_cast<long>(particles_.size());
+  const InteractionList* lists[] = {&links_, &candidates_};
+  const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    Vec3 f, t;
+    for (int l = 0; l < 2; ++l) {
+      const InteractionList& list = *lists[l];
+      const Adjacency& adj = *adjs[l];
+      for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
+        const std::uint32_t entry = adj.entry[e], k = entry >> 1;
+        if (entry & 1u) {
+          f += list.force_b[k];
+          t += list.torque_b[k];
+        } else {
+          f -= list.force_b[k];
+          t += list.torque_a[k];
+        }
+      }
+    }
+    particles_.force[i] = f;
+    particles_.torque[i] = t;
+  }
+}
+
+void Simulation::step() {
+  auto t0 = Clock::now();
+  if (options_.detect_contacts && verlet_needs_rebuild()) rebuild_candidates();
+  times_.detection += seconds_since(t0);
+
+  t0 = Clock::now();
+  std::uint64_t created = 0;
+  evaluate(links_, failures_.tensile, failures_.shear, created);
+  if (options_.detect_contacts) evaluate(candidates_, failures_.tensile, failures_.shear, created);
+  times_.laws += seconds_since(t0);
+
+  t0 = Clock::now();
+  gather();
+  if (energy_requested_) measure_energy();
+  times_.gather += seconds_since(t0);
+
+  t0 = Clock::now();
+  const StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping);
+  times_.integration += seconds_since(t0);
+  if (!motion.finite)
+    throw RunError(fmt::format("the solution became NaN or infinite at step {} (t = {:.6g} s): the time step "
+                               "dt = {:.4g} s is unstable (critical estimate {:.4g} s); lower "
+                               "solver.time_step_safety", steps_, time_, dt_, dt_critical_));
+  if (motion.max_relative_travel > options_.max_relative_travel || motion.max_rotation > options_.max_relative_travel)
+    throw RunError(fmt::format("unstable integration at step {} (t = {:.6g} s): a particle moved {:.3g} of its "
+                               "radius (or turned {:.3g} rad) in one step; the time step dt = {:.4g} s is above the "
+                               "stable limit (critical estimate {:.4g} s); lower solver.time_step_safety",
+                               steps_, time_, motion.max_relative_travel, motion.max_rotation, dt_, dt_critical_));
+  dt_previous_ = dt_;
+  time_ += dt_;
+  ++steps_;
+  if (created > 0 || ++steps_since_refresh_ >= static_cast<std::uint64_t>(options_.time_step_refresh))
+    refresh_time_step();
+}
+
+void Simulation::measure_energy() {
+  energy_requested_ = false;
+  energy_.time = time_;
+  energy_.elastic = elastic_energy();
+  energy_.kinetic = 0;
+  const Particles& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 v = p.velocity[i] + (0.5 * dt_ / p.mass[i]) * p.force[i];
+    const Vec3 w = p.angular_velocity[i] + (0.5 * dt_ / p.inertia[i]) * p.torque[i];
+    energy_.kinetic += 0.5 * p.mass[i] * norm2(v) + 0.5 * p.inertia[i] * norm2(w);
+  }
+}
+
+std::size_t Simulation::active_contacts() const {
+  std::size_t n = 0;
+  for (const auto& h : candidates_.history) n += h.state == InteractionState::contact;
+  return n;
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    e += 0.5 * particles_.mass[i] * norm2(particles_.velocity[i]) +
+         0.5 * particles_.inertia[i] * norm2(particles_.angular_velocity[i]);
+  return e;
+}
+
+double Simulation::elastic_energy() const {
+  double e = 0;
+  for (const InteractionList* list : {&links_, &candidates_})
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
+      e += interaction_elastic_energy(d, list->constants[k], settings_, list->history[k]);
+    }
+  return e;
+}
+
+Vec3 Simulation::group_force(std::uint8_t group) const {
+  Vec3 f;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.group[i] == group) f += particles_.force[i];
+  return f;
+}
+
+std::vector<double> Simulation::particle_damage() const {
+  std::vector<double> broken(particles_.size(), 0.0), total(particles_.size(), 0.0);
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    const double b = links_.history[k].state == InteractionState::broken ? 1.0 : 0.0;
+    for (std::uint32_t i : {links_.a[k], links_.b[k]}) {
+      broken[i] += b;
+      total[i] += 1;
+    }
+  }
+  for (std::size_t i = 0; i < broken.size(); ++i) broken[i] = total[i] > 0 ? broken[i] / total[i] : 0.0;
+  return broken;
+}
+
+}  // namespace cdem

@@ -1,0 +1,106 @@
+// The explicit DEM solver: detect new contacts (Verlet list with skin), evaluate the laws of every
+// interaction, gather forces per particle in a fixed order, integrate. It knows nothing about
+// concrete tests: the lab drives it through velocity groups.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "laws/interaction.hpp"
+#include "laws/material.hpp"
+#include "solver/interaction_list.hpp"
+#include "solver/particles.hpp"
+
+namespace cdem {
+
+struct SolverOptions {
+  double local_damping = 0.2;      // Cundall lambda_d
+  double time_step_safety = 0.6;   // s in dt = s dt_crit
+  double verlet_skin = 5e-4;       // m; candidates within Ra + Rb + skin are checked every step
+  bool detect_contacts = true;     // create contacts between never-linked pairs (MODEL.md 1.2)
+  double max_relative_travel = 0.05;  // a particle moving more than this fraction of its radius in
+                                      // one step means the scheme is unstable
+  int time_step_refresh = 1000;    // steps between two time-step recomputations (also on new contacts)
+};
+
+struct PhaseTimes {  // seconds, accumulated
+  double detection = 0, laws = 0, gather = 0, integration = 0;
+};
+
+struct FailureCounts {
+  std::uint64_t tensile = 0, shear = 0;
+};
+
+class Simulation {
+ public:
+  // links: the initial cohesive links (their histories set to intact); groups: velocity groups
+  // referred to by Particles::group (1-based).
+  Simulation(Particles particles, InteractionList links, const Material& material, SolverOptions options,
+             std::vector<VelocityGroup> groups = {});
+
+  void step();
+  void run(std::uint64_t n_steps) {
+    for (std::uint64_t i = 0; i < n_steps; ++i) step();
+  }
+
+  // Velocity groups move at ramp * their velocity (ramp in [0, 1] for a smooth start).
+  void set_velocity_ramp(double ramp) { ramp_ = ramp; }
+  std::vector<VelocityGroup>& groups() { return groups_; }
+
+  // Overrides the time step (tests of stability); 0 returns to the automatic one.
+  void set_fixed_time_step(double dt);
+  void refresh_time_step();
+
+  double time() const { return time_; }
+  double time_step() const { return dt_; }
+  double critical_time_step() const { return dt_critical_; }
+  std::uint64_t steps() const { return steps_; }
+  const Particles& particles() const { return particles_; }
+  Particles& particles() { return particles_; }
+  const InteractionList& links() const { return links_; }
+  const InteractionList& contacts() const { return candidates_; }
+  std::size_t active_contacts() const;
+  const FailureCounts& failures() const { return failures_; }
+  const PhaseTimes& phase_times() const { return times_; }
+  const Material& material() const { return material_; }
+
+  // Energies at the time t of a force evaluation, when positions, histories and forces agree:
+  // elastic energy of the interactions at x(t), kinetic energy with the on-step velocities
+  // v(t) = v(t - dt/2) + dt/2 F(t)/m. Measured during the next step() after the request.
+  struct Energy {
+    double time = 0, kinetic = 0, elastic = 0;
+    double total() const { return kinetic + elastic; }
+  };
+  void request_energy() { energy_requested_ = true; }
+  const Energy& energy() const { return energy_; }
+
+  double kinetic_energy() const;   // translational + rotational, mid-step velocities
+  double elastic_energy() const;   // recoverable energy held by all interactions, at x(t + dt)
+  Vec3 group_force(std::uint8_t group) const;  // sum of interaction forces on a velocity group
+  std::vector<double> particle_damage() const;  // broken / initial links of each particle
+
+ private:
+  bool verlet_needs_rebuild() const;
+  void rebuild_candidates();
+  void evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear, std::uint64_t& created);
+  void gather();
+  void measure_energy();
+
+  Particles particles_;
+  InteractionList links_, candidates_;
+  Adjacency link_adjacency_, candidate_adjacency_;
+  Material material_;
+  LawSettings settings_;
+  SolverOptions options_;
+  std::vector<VelocityGroup> groups_;
+  std::vector<Vec3> position_at_build_;
+  double ramp_ = 1;
+  double dt_ = 0, dt_critical_ = 0, dt_fixed_ = 0, dt_previous_ = 0, time_ = 0;
+  std::uint64_t steps_ = 0, steps_since_refresh_ = 0;
+  FailureCounts failures_;
+  Energy energy_;
+  bool energy_requested_ = false;
+  PhaseTimes times_;
+};
+
+}  // namespace cdem

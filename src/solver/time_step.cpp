@@ -1,0 +1,44 @@
+#include "solver/time_step.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace cdem {
+
+double critical_time_step(const Particles& p, const InteractionList* const* lists, int n_lists,
+                          bool include_rolling) {
+  const std::size_t n = p.size();
+  std::vector<Vec3> k_trans(n), k_rot(n);
+  for (int l = 0; l < n_lists; ++l) {
+    const InteractionList& list = *lists[l];
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list.history[k].state == InteractionState::none) continue;
+      const std::uint32_t ia = list.a[k], ib = list.b[k];
+      const Vec3 branch = p.position[ib] - p.position[ia];
+      const double d = norm(branch);
+      const Vec3 nrm = branch / d;
+      const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
+      const InteractionConstants& c = list.constants[k];
+      const double kr = include_rolling ? c.rolling_stiffness : 0.0;
+      for (int ax = 0; ax < 3; ++ax) {
+        const double n2 = nrm[ax] * nrm[ax];
+        const double kt = (c.normal_stiffness - c.shear_stiffness) * n2 + c.shear_stiffness;
+        k_trans[ia][ax] += kt;
+        k_trans[ib][ax] += kt;
+        const double ra = p.radius[ia] + half_gap, rb = p.radius[ib] + half_gap;
+        k_rot[ia][ax] += (c.shear_stiffness * ra * ra + kr) * (1 - n2);
+        k_rot[ib][ax] += (c.shear_stiffness * rb * rb + kr) * (1 - n2);
+      }
+    }
+  }
+  double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int ax = 0; ax < 3; ++ax) {
+      if (k_trans[i][ax] > 0) ratio = std::min(ratio, p.mass[i] / k_trans[i][ax]);
+      if (k_rot[i][ax] > 0) ratio = std::min(ratio, p.inertia[i] / k_rot[i][ax]);
+    }
+  }
+  return std::sqrt(2.0) * std::sqrt(ratio);
+}
+
+}  // namespace cdem
