@@ -35,9 +35,11 @@ void add_bench_command(CLI::App& app) {
     sim.run(static_cast<std::uint64_t>(opt->steps));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double steps = static_cast<double>(opt->steps);
-    fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n",
+    const PhaseTimes& t = sim.phase_times();
+    fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n"
+                       "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n",
                sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
-               sim.failures().tensile + sim.failures().shear);
+               sim.failures().tensile + sim.failures().shear, t.detection, t.laws, t.gather, t.integration);
     fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"wall_s\":{:.6g},"
                "\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
                a.spheres.size(), a.links.size(), opt->steps, omp_get_max_threads(), wall,

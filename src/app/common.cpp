@@ -1,6 +1,7 @@
 #include <omp.h>
 
 #include "app/commands.hpp"
+#include "core/floating_point.hpp"
 
 namespace cdem {
 
@@ -15,6 +16,7 @@ void add_common_options(CLI::App& cmd, CommonOptions& common) {
 
 void apply_threads(const CommonOptions& common) {
   if (common.threads > 0) omp_set_num_threads(common.threads);
+  flush_subnormals_to_zero();  // a new thread count may start new threads
 }
 
 }  // namespace cdem

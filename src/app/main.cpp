@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/floating_point.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cdem " CDEM_VERSION ": Discrete Element simulation of concrete with a Moment Transfer Law "
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {
+    cdem::flush_subnormals_to_zero();
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);

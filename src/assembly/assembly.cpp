@@ -43,21 +43,59 @@ double find_lambda(const std::vector<double>& sorted_ratio, std::size_t n_sphere
   return hi;
 }
 
+// Interleaves the low 21 bits of x, y, z (a Morton code).
+std::uint64_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
+// Neighbours in space become neighbours in memory: the laws then read particle data that is
+// already in cache. Cells of one mean radius along a Z-order curve; ties keep the input order.
+std::vector<std::uint32_t> spatial_order(const SpherePacking& s, const Bounds& b) {
+  double r_mean = 0;
+  for (double r : s.radius) r_mean += r / static_cast<double>(s.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    std::uint32_t cell[3];
+    for (int k = 0; k < 3; ++k)
+      cell[k] = static_cast<std::uint32_t>(std::min((s.centre[i][k] - b.lo[k]) / r_mean, double(0x1fffff)));
+    keyed[i] = {morton_code(cell[0], cell[1], cell[2]), static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
 }  // namespace
 
 double Assembly::volume() const {
   return (box_max.x - box_min.x) * (box_max.y - box_min.y) * (box_max.z - box_min.z);
 }
 
-Assembly assemble(const SpherePacking& packing, const Material& material, const AssemblyOptions& options) {
-  const std::size_t n = packing.size();
+Assembly assemble(const SpherePacking& input, const Material& material, const AssemblyOptions& options) {
+  const std::size_t n = input.size();
   if (n < 2) throw InputError(fmt::format("the packing has {} sphere(s): at least 2 are needed", n));
   for (std::size_t i = 0; i < n; ++i)
-    if (!(packing.radius[i] > 0) || !is_finite(packing.centre[i]))
-      throw InputError(fmt::format("sphere {} of the packing has radius {} or a non-finite centre", i, packing.radius[i]));
+    if (!(input.radius[i] > 0) || !is_finite(input.centre[i]))
+      throw InputError(fmt::format("sphere {} of the packing has radius {} or a non-finite centre", i, input.radius[i]));
 
   Assembly out;
-  out.spheres = packing;
+  const Bounds b = sphere_bounds(input);
+  out.source_index = spatial_order(input, b);
+  for (std::uint32_t i : out.source_index) {
+    out.spheres.centre.push_back(input.centre[i]);
+    out.spheres.radius.push_back(input.radius[i]);
+  }
+  const SpherePacking& packing = out.spheres;
   const auto candidates = sphere_pairs_within(packing.centre, packing.radius, max_lambda, 0.0);
   std::vector<double> ratio(candidates.size());
   for (std::size_t k = 0; k < candidates.size(); ++k)
@@ -78,7 +116,6 @@ Assembly assemble(const SpherePacking& packing, const Material& material, const 
   }
   out.coordination = 2.0 * static_cast<double>(out.links.size()) / static_cast<double>(n);
 
-  const Bounds b = sphere_bounds(packing);
   out.box_min = b.lo;
   out.box_max = b.hi;
   double solid = 0, r_max = 0;

@@ -20,7 +20,8 @@ struct AssemblyOptions {
 enum PlatenGroup : std::uint8_t { specimen_group = 0, platen_low_x = 1, platen_high_x = 2 };
 
 struct Assembly {
-  SpherePacking spheres;
+  SpherePacking spheres;                             // renumbered along a Z-order curve (memory locality)
+  std::vector<std::uint32_t> source_index;          // position of each DE in the packing given
   std::vector<std::array<std::uint32_t, 2>> links;  // a < b, sorted
   std::vector<InteractionConstants> constants;       // one per link
   std::vector<std::uint8_t> group;                   // PlatenGroup of each DE

@@ -15,6 +15,7 @@ struct PairGeometry {
   Vec3 normal_old;   // n at the previous step (n itself at the first evaluation)
   double branch_a;   // ra = Ra + (D - Ra - Rb)/2: a's centre to the contact point (MODEL.md 1.1)
   double branch_b;   // rb = Rb + (D - Ra - Rb)/2, so that ra + rb = D
+  Vec3 spin;         // rotation of the contact frame over the step (shear.hpp frame_spin)
 };
 
 inline PairGeometry pair_geometry(const PairKinematics& k, const InteractionHistory& h) {
@@ -23,14 +24,15 @@ inline PairGeometry pair_geometry(const PairKinematics& k, const InteractionHist
   const Vec3 normal = branch / distance;
   const double half_gap = 0.5 * (distance - k.radius_a - k.radius_b);
   const Vec3 normal_old = norm2(h.normal) > 0 ? h.normal : normal;
-  return {distance, normal, normal_old, k.radius_a + half_gap, k.radius_b + half_gap};
+  const double twist = twist_angle(k.angular_velocity_a, k.angular_velocity_b, normal, k.dt);
+  return {distance, normal, normal_old, k.radius_a + half_gap, k.radius_b + half_gap,
+          frame_spin(normal_old, normal, twist)};
 }
 
 // The stored shear force carried to the new plane plus the elastic increment -Ks dUs.
 inline Vec3 trial_shear_force(const PairKinematics& k, const PairGeometry& g, double shear_stiffness,
                               const Vec3& shear_force) {
-  const double twist = twist_angle(k.angular_velocity_a, k.angular_velocity_b, g.normal, k.dt);
-  const Vec3 carried = carry_to_new_plane(shear_force, g.normal_old, g.normal, twist);
+  const Vec3 carried = carry_with_spin(shear_force, g.spin);
   const Vec3 increment = shear_increment(k.velocity_a, k.velocity_b, k.angular_velocity_a,
                                          k.angular_velocity_b, g.normal, g.branch_a, g.branch_b, k.dt);
   return tangential(carried - shear_stiffness * increment, g.normal);
@@ -42,9 +44,8 @@ inline Vec3 advance_rolling(const PairKinematics& k, const PairGeometry& g, cons
   Vec3 total = h.rolling_angle;
   Vec3 plastic = h.plastic_rolling_angle;
   if (s.carry_rolling_frame) {
-    const double twist = twist_angle(k.angular_velocity_a, k.angular_velocity_b, g.normal, k.dt);
-    total = carry_to_new_plane(total, g.normal_old, g.normal, twist);
-    plastic = carry_to_new_plane(plastic, g.normal_old, g.normal, twist);
+    total = carry_with_spin(total, g.spin);
+    plastic = carry_with_spin(plastic, g.spin);
   }
   total += rolling_increment(g.normal_old, g.normal, g.branch_a, g.branch_b, k.angular_velocity_a,
                              k.angular_velocity_b, k.dt);
@@ -104,9 +105,9 @@ inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, 
   FailureMode failure = FailureMode::none;
   if (normal.broken) {
     failure = FailureMode::tensile;
-  } else if (norm(shear_force) - normal.normal_force * s.tan_friction_cohesive -
-                 c.interaction_area * s.cohesion > 0) {
-    failure = FailureMode::shear;
+  } else {  // f1 = |Fs| - Fn tan(Phi_i) - Sint C0 > 0, compared squared to spare a square root
+    const double strength = normal.normal_force * s.tan_friction_cohesive + c.interaction_area * s.cohesion;
+    if (strength < 0 || norm2(shear_force) > strength * strength) failure = FailureMode::shear;
   }
   if (failure != FailureMode::none) {
     h.state = InteractionState::broken;

@@ -1,6 +1,8 @@
 // Moment Transfer Law (MODEL.md 1.7; Eqs. 5-9 of Omar & Daudeville 2026): objective rolling of the
 // contact point for polydisperse spheres, and an elastic-perfectly-plastic vector return mapping.
 #pragma once
+#include <cmath>
+
 #include "core/vec3.hpp"
 
 namespace cdem {
@@ -13,10 +15,10 @@ inline Vec3 rolling_increment(const Vec3& normal_old, const Vec3& normal_new, do
   const Vec3 travel = 0.5 * ((branch_a - branch_b) * (normal_old - normal_new) +
                              cross(dt * (branch_a * angular_velocity_a - branch_b * angular_velocity_b), normal_old));
   const Vec3 axis = cross(normal_old, travel);
-  const double axis_norm = norm(axis);
-  if (axis_norm == 0) return {};
+  const double axis_norm2 = norm2(axis);
+  if (axis_norm2 == 0) return {};
   const double mean_branch = 0.5 * (branch_a + branch_b);
-  return axis * (norm(travel) / (mean_branch * axis_norm));
+  return axis * std::sqrt(norm2(travel) / (axis_norm2 * mean_branch * mean_branch));  // |dUr| / (rbar |n x dUr|)
 }
 
 struct RollingResult {
@@ -29,9 +31,9 @@ struct RollingResult {
 inline RollingResult rolling_moment(const Vec3& rolling_angle_in_plane, const Vec3& plastic_rolling_angle,
                                     double rolling_stiffness, double plastic_moment) {
   const Vec3 trial = rolling_stiffness * (rolling_angle_in_plane - plastic_rolling_angle);
-  const double magnitude = norm(trial);
-  if (magnitude <= plastic_moment) return {trial, plastic_rolling_angle};
-  const Vec3 moment = trial * (plastic_moment / magnitude);
+  const double magnitude2 = norm2(trial);
+  if (magnitude2 <= plastic_moment * plastic_moment) return {trial, plastic_rolling_angle};
+  const Vec3 moment = trial * (plastic_moment / std::sqrt(magnitude2));
   return {moment, rolling_angle_in_plane - moment / rolling_stiffness};
 }
 

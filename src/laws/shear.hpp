@@ -1,14 +1,24 @@
 // Incremental shear force (MODEL.md 1.5), the update of YADE's ScGeom precompute/rotate:
 // the stored vector is carried to the new tangent plane, then the tangential increment is added.
 #pragma once
+#include <cmath>
+
 #include "core/vec3.hpp"
 
 namespace cdem {
 
-// Carries a vector stored in the contact frame from the old normal to the new one, including the
-// twist of the pair about n: v - v x (n_old x n_new) - v x (twist n_new), twist = dt/2 (wA+wB).n_new.
+// The small rotation of the contact frame over one step: the turn of the normal plus the twist
+// of the pair about it, spin = n_old x n_new + twist n_new, twist = dt/2 (wA + wB).n_new.
+inline Vec3 frame_spin(const Vec3& normal_old, const Vec3& normal_new, double twist) {
+  return cross(normal_old, normal_new) + twist * normal_new;
+}
+
+// Carries a vector stored in the contact frame to the new one:
+// v - v x (n_old x n_new) - v x (twist n_new) = v - v x spin.
+inline Vec3 carry_with_spin(const Vec3& v, const Vec3& spin) { return v - cross(v, spin); }
+
 inline Vec3 carry_to_new_plane(const Vec3& v, const Vec3& normal_old, const Vec3& normal_new, double twist) {
-  return v - cross(v, cross(normal_old, normal_new)) - cross(v, twist * normal_new);
+  return carry_with_spin(v, frame_spin(normal_old, normal_new, twist));
 }
 
 inline double twist_angle(const Vec3& angular_velocity_a, const Vec3& angular_velocity_b,
@@ -28,9 +38,9 @@ inline Vec3 shear_increment(const Vec3& velocity_a, const Vec3& velocity_b, cons
 
 // Coulomb radial return: |Fs| <= limit (limit >= 0).
 inline Vec3 cap_shear_force(const Vec3& shear_force, double limit) {
-  const double magnitude = norm(shear_force);
-  if (magnitude <= limit) return shear_force;
-  return magnitude > 0 ? shear_force * (limit / magnitude) : shear_force;
+  const double magnitude2 = norm2(shear_force);
+  if (magnitude2 <= limit * limit) return shear_force;
+  return shear_force * (limit / std::sqrt(magnitude2));
 }
 
 }  // namespace cdem
