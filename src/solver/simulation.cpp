@@ -183,6 +183,7 @@ void Simulation::step() {
                                "stable limit (critical estimate {:.4g} s); lower solver.time_step_safety",
                                steps_, time_, motion.max_relative_travel, motion.max_rotation, dt_, dt_critical_));
   dt_previous_ = dt_;
+  contacts_created_ += created;
   time_ += dt_;
   ++steps_;
   if (created > 0 || ++steps_since_refresh_ >= static_cast<std::uint64_t>(options_.time_step_refresh))

@@ -60,6 +60,7 @@ class Simulation {
   const InteractionList& links() const { return links_; }
   const InteractionList& contacts() const { return candidates_; }
   std::size_t active_contacts() const;
+  std::uint64_t contacts_created() const { return contacts_created_; }  // since the start
   const FailureCounts& failures() const { return failures_; }
   const PhaseTimes& phase_times() const { return times_; }
   const Material& material() const { return material_; }
@@ -96,7 +97,7 @@ class Simulation {
   std::vector<Vec3> position_at_build_;
   double ramp_ = 1;
   double dt_ = 0, dt_critical_ = 0, dt_fixed_ = 0, dt_previous_ = 0, time_ = 0;
-  std::uint64_t steps_ = 0, steps_since_refresh_ = 0;
+  std::uint64_t steps_ = 0, steps_since_refresh_ = 0, contacts_created_ = 0;
   FailureCounts failures_;
   Energy energy_;
   bool energy_requested_ = false;

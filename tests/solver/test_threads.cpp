@@ -1,0 +1,68 @@
+// Results do not depend on the number of OpenMP threads: every interaction writes its own slot
+// and each particle sums its slots in a fixed order.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "core/floating_point.hpp"
+#include "support/cluster.hpp"
+#include "support/lattice_packing.hpp"
+
+namespace cdem {
+namespace {
+
+struct Outcome {
+  Particles particles;
+  std::vector<InteractionHistory> links;
+  std::uint64_t broken = 0;
+  std::uint64_t contacts = 0;
+};
+
+// A polydisperse specimen crushed fast enough to break links and create contacts in a few
+// thousand steps: every code path of the step runs.
+Outcome crush(int threads) {
+  omp_set_num_threads(threads);
+  flush_subnormals_to_zero();
+  Material m;
+  const SpherePacking packing = testing::fcc_packing(4, 2, 2, 0.02, 0.005, 0.0075, 0.08, 5);
+  AssemblyOptions ao;
+  ao.platen_thickness = 0.012;
+  ao.coordination = 8;  // leaves close pairs unlinked, so that contacts form early
+  const Assembly a = assemble(packing, m, ao);
+  VelocityGroup low, high;
+  low.velocity = {3.0, 0, 0};
+  high.velocity = {-3.0, 0, 0};
+  low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
+  Simulation sim(testing::particles_of(a, 3900, true), testing::intact_links(a), m, SolverOptions{}, {low, high});
+  sim.run(3000);
+  Outcome out{sim.particles(), sim.links().history, sim.failures().tensile + sim.failures().shear,
+              sim.contacts_created()};
+  omp_set_num_threads(omp_get_num_procs());
+  return out;
+}
+
+template <class T>
+bool bitwise_equal(const std::vector<T>& x, const std::vector<T>& y) {
+  return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(T)) == 0;
+}
+
+TEST(SolverThreads, OneAndTwoThreadsGiveBitwiseEqualStates) {
+  const Outcome one = crush(1), two = crush(2);
+  ASSERT_GT(one.broken, 0u) << "the test must break links to cover the failure paths";
+  ASSERT_GT(one.contacts, 0u) << "the test must create contacts to cover the detection";
+  EXPECT_TRUE(bitwise_equal(one.particles.position, two.particles.position));
+  EXPECT_TRUE(bitwise_equal(one.particles.velocity, two.particles.velocity));
+  EXPECT_TRUE(bitwise_equal(one.particles.angular_velocity, two.particles.angular_velocity));
+  EXPECT_EQ(one.broken, two.broken);
+  EXPECT_EQ(one.contacts, two.contacts);
+  bool same_history = one.links.size() == two.links.size();
+  for (std::size_t k = 0; same_history && k < one.links.size(); ++k)
+    same_history = one.links[k].state == two.links[k].state &&
+                   one.links[k].shear_force == two.links[k].shear_force &&
+                   one.links[k].rolling_angle == two.links[k].rolling_angle;
+  EXPECT_TRUE(same_history);
+}
+
+}  // namespace
+}  // namespace cdem
