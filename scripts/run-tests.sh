@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Builds and runs the test suite.
+#   scripts/run-tests.sh              Release build in build/, warnings as errors, then ctest
+#   scripts/run-tests.sh --sanitize   the same in build-asan/ with AddressSanitizer + UBSan
+#                                     (RelWithDebInfo, micro-benchmarks off)
+# Extra arguments after -- go to ctest (e.g. -- -R Cli). Needs the packages of scripts/install-deps.sh.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+usage() { sed -n '2,6s/^# \{0,1\}//p' "$0"; }
+sanitize=0
+ctest_args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --sanitize) sanitize=1 ;;
+    -h|--help) usage; exit 0 ;;
+    --) shift; ctest_args=("$@"); break ;;
+    *) echo "run-tests: unknown option '$1'" >&2; usage >&2; exit 2 ;;
+  esac
+  shift
+done
+
+if [ "$sanitize" = 1 ]; then
+  dir=build-asan
+  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_WERROR=ON)
+  # Any error aborts the process with a report (the build already has -fno-sanitize-recover=all).
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-abort_on_error=1:halt_on_error=1:print_stacktrace=1}"
+else
+  dir=build
+  config=(-DCMAKE_BUILD_TYPE=Release -DCDEM_SANITIZE=OFF -DCDEM_WERROR=ON)
+fi
+
+echo "run-tests: configuring $dir (${config[*]})"
+cmake -S . -B "$dir" -G Ninja "${config[@]}" >/dev/null
+echo "run-tests: building $dir"
+ninja -C "$dir"
+echo "run-tests: testing $dir"
+ctest --test-dir "$dir" --output-on-failure -j2 "${ctest_args[@]}"

@@ -1,0 +1,317 @@
+// End-to-end tests of the command line (DESIGN.md "Command line", "Law file"): the binary is run in
+// a temporary folder and its exit status, messages and law.csv are checked. The examples under
+// examples/ are part of the contract: every law_*.yaml must run and reach the states it describes.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/case.hpp"
+#include "io/yaml_test_files.hpp"
+
+namespace cdem {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+const std::string law_csv_header = "step,ux,uy,uz,rax,ray,raz,rbx,rby,rbz,fn,fsx,fsy,fsz,mx,my,mz,state,damage";
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct CliRun {
+  int status = -1;  // the exit status, -1 when killed by a signal
+  std::string out, err;
+};
+
+// Runs `cdem ARGS` with `dir` as the working folder; ARGS is shell text (quote paths with quote()).
+CliRun run_cdem(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd " + quote(dir.string()) + " && " + quote(CDEM_BINARY) + " " + args +
+                          " >cdem.stdout 2>cdem.stderr";
+  const int raw = std::system(cmd.c_str());
+  CliRun r;
+  r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_text(dir / "cdem.stdout");
+  r.err = read_text(dir / "cdem.stderr");
+  return r;
+}
+
+std::string describe(const CliRun& r) { return "exit " + std::to_string(r.status) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err; }
+
+std::string example(const std::string& name) { return std::string(CDEM_SOURCE_DIR) + "/examples/" + name; }
+
+std::vector<fs::path> law_examples() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(CDEM_SOURCE_DIR) / "examples")) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with("law_") && name.ends_with(".yaml")) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// law.csv, split into its header and its rows of fields.
+struct LawCsv {
+  std::string header;
+  std::vector<std::vector<std::string>> rows;
+
+  static constexpr int fn = 10, fsx = 11, mx = 14, state = 17;
+  double number(std::size_t row, int column) const { return std::stod(rows[row][column]); }
+  double norm3(std::size_t row, int first) const {
+    return std::hypot(number(row, first), number(row, first + 1), number(row, first + 2));
+  }
+  // The states in the order they are reached, each run of equal states once.
+  std::vector<std::string> state_sequence() const {
+    std::vector<std::string> seq;
+    for (const auto& r : rows)
+      if (seq.empty() || seq.back() != r[state]) seq.push_back(r[state]);
+    return seq;
+  }
+};
+
+LawCsv read_law_csv(const fs::path& file) {
+  LawCsv csv;
+  std::istringstream in(read_text(file));
+  std::getline(in, csv.header);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, ',');) fields.push_back(f);
+    csv.rows.push_back(fields);
+  }
+  return csv;
+}
+
+long total_steps(const LawCase& law) {
+  long n = 0;
+  for (const LawSegment& s : law.path) n += s.steps;
+  return n;
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "--version");
+  EXPECT_EQ(r.status, 0) << describe(r);
+  EXPECT_CONTAINS(r.out, "cdem " CDEM_VERSION);
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "--help");
+  EXPECT_EQ(r.status, 0) << describe(r);
+  EXPECT_CONTAINS(r.out, "law");
+  EXPECT_CONTAINS(r.out, "bench");
+}
+
+TEST(Cli, LawHelpNamesTheCommonOptions) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "law --help");
+  EXPECT_EQ(r.status, 0) << describe(r);
+  EXPECT_CONTAINS(r.out, "--set");
+  EXPECT_CONTAINS(r.out, "--threads");
+}
+
+TEST(Cli, NoCommandIsBadInput) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "");
+  EXPECT_EQ(r.status, 2) << describe(r);
+}
+
+// Every example runs and writes law.csv: the header of DESIGN.md, row 0 plus one row per step,
+// 19 fields per row, and only the five states.
+TEST(Cli, EveryLawExampleWritesLawCsv) {
+  const std::vector<fs::path> files = law_examples();
+  ASSERT_GE(files.size(), 6u) << "examples/law_*.yaml";
+  TempDir dir;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const std::string name = file.stem().string();
+    const CliRun r = run_cdem(dir.path(), "law " + quote(file.string()) + " -o out/" + name);
+    ASSERT_EQ(r.status, 0) << describe(r);
+    EXPECT_CONTAINS(r.out, "law: ");
+    const LawCsv csv = read_law_csv(dir.path() / "out" / name / "law.csv");
+    EXPECT_EQ(csv.header, law_csv_header);
+    const LawCase law = load_law_case(file.string());
+    EXPECT_EQ(static_cast<long>(csv.rows.size()), 1 + total_steps(law));
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+      ASSERT_EQ(csv.rows[i].size(), 19u) << "row " << i;
+      ASSERT_EQ(csv.rows[i][0], std::to_string(i));
+      const std::string& s = csv.rows[i][LawCsv::state];
+      ASSERT_TRUE(s == "intact" || s == "damaged" || s == "broken" || s == "contact" || s == "none")
+          << "row " << i << ": " << s;
+    }
+  }
+}
+
+// Runs one example into a fresh folder and returns its law.csv.
+LawCsv run_example(const TempDir& dir, const std::string& name) {
+  const CliRun r = run_cdem(dir.path(), "law " + quote(example(name + ".yaml")) + " -o out");
+  EXPECT_EQ(r.status, 0) << describe(r);
+  return read_law_csv(dir.path() / "out" / "law.csv");
+}
+
+using States = std::vector<std::string>;
+
+TEST(Cli, TensionSofteningPeaksAtTSintThenBreaks) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_tension_softening");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"intact", "damaged", "broken"}));
+  const LawCase law = load_law_case(example("law_tension_softening.yaml"));
+  const double r = std::min(law.radius_a, law.radius_b);
+  const double peak = law.material.tension_cutoff * std::numbers::pi * r * r;  // T Sint
+  double max_tension = 0;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) max_tension = std::max(max_tension, -csv.number(i, LawCsv::fn));
+  EXPECT_NEAR(max_tension, peak, 1e-6 * peak);
+  EXPECT_EQ(csv.number(csv.rows.size() - 1, LawCsv::fn), 0.0);  // ruptured: no force
+}
+
+TEST(Cli, ShearCompressionBreaksThenSlidesWithFriction) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_shear_compression");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"intact", "broken"}));
+  const std::size_t last = csv.rows.size() - 1;
+  const double fn = csv.number(last, LawCsv::fn);
+  EXPECT_GT(fn, 0);  // the broken link still carries the compression
+  const LawCase law = load_law_case(example("law_shear_compression.yaml"));
+  const double tan_phi_c = std::tan(law.material.friction_angle_contact * std::numbers::pi / 180);
+  EXPECT_NEAR(csv.norm3(last, LawCsv::fsx), fn * tan_phi_c, 1e-9 * fn);  // sliding on the Coulomb cap
+}
+
+TEST(Cli, ShearTensionBreaksAndOpens) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_shear_tension");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"intact", "broken"}));
+  const std::size_t last = csv.rows.size() - 1;
+  EXPECT_EQ(csv.number(last, LawCsv::fn), 0.0);
+  EXPECT_EQ(csv.norm3(last, LawCsv::fsx), 0.0);
+}
+
+TEST(Cli, RollingCyclicPlateausAtMplasAndStaysIntact) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_rolling_cyclic");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"intact"}));
+  const LawCase law = load_law_case(example("law_rolling_cyclic.yaml"));
+  const double r = std::min(law.radius_a, law.radius_b);
+  const double mplas = law.material.mtl.eta * law.material.tension_cutoff * std::numbers::pi * r * r * r / 4;
+  double max_moment = 0, min_mz = 0, max_mz = 0;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    max_moment = std::max(max_moment, csv.norm3(i, LawCsv::mx));
+    min_mz = std::min(min_mz, csv.number(i, LawCsv::mx + 2));
+    max_mz = std::max(max_mz, csv.number(i, LawCsv::mx + 2));
+  }
+  EXPECT_NEAR(max_moment, mplas, 1e-9 * mplas);
+  EXPECT_NEAR(max_mz, mplas, 1e-9 * mplas);  // yields on both sides
+  EXPECT_NEAR(min_mz, -mplas, 1e-9 * mplas);
+}
+
+TEST(Cli, TwistCarriesNothing) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_twist");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"intact"}));
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    ASSERT_EQ(csv.number(i, LawCsv::fn), 0.0) << "row " << i;
+    ASSERT_EQ(csv.norm3(i, LawCsv::fsx), 0.0) << "row " << i;
+    ASSERT_EQ(csv.norm3(i, LawCsv::mx), 0.0) << "row " << i;
+  }
+}
+
+TEST(Cli, ContactIsMadeAndLost) {
+  TempDir dir;
+  const LawCsv csv = run_example(dir, "law_contact");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.state_sequence(), (States{"none", "contact", "none"}));
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) ASSERT_GE(csv.number(i, LawCsv::fn), 0.0) << "row " << i;
+}
+
+TEST(Cli, UnknownKeyIsBadInputNamingTheKey) {
+  TempDir dir;
+  const std::string file = dir.write("bad.yaml",
+                                     "pair: {radius_a: 0.006, radius_b: 0.004}\n"
+                                     "material: {sofening: 13}\n"
+                                     "path:\n  - {translate_b: [1.0e-6, 0, 0], steps: 10}\n");
+  const CliRun r = run_cdem(dir.path(), "law " + quote(file) + " -o out");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_CONTAINS(r.err, "sofening");
+  EXPECT_CONTAINS(r.err, "bad.yaml");
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "law.csv"));
+}
+
+TEST(Cli, MissingLawFileIsBadInput) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "law no_such_file.yaml -o out");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_CONTAINS(r.err, "no_such_file.yaml");
+}
+
+TEST(Cli, SetWithAWrongTypeIsBadInput) {
+  TempDir dir;
+  const CliRun r =
+      run_cdem(dir.path(), "law " + quote(example("law_tension_softening.yaml")) + " -o out --set material.softening=abc");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_CONTAINS(r.err, "softening");
+}
+
+TEST(Cli, SetOverridesAValue) {
+  TempDir dir;
+  const std::string file = quote(example("law_tension_softening.yaml"));
+  const CliRun a = run_cdem(dir.path(), "law " + file + " -o a");
+  const CliRun b = run_cdem(dir.path(), "law " + file + " -o b --set material.softening=30");
+  ASSERT_EQ(a.status, 0) << describe(a);
+  ASSERT_EQ(b.status, 0) << describe(b);
+  // A larger zeta is more ductile: the link survives the final opening it broke under.
+  EXPECT_EQ(read_law_csv(dir.path() / "a" / "law.csv").state_sequence().back(), "broken");
+  EXPECT_EQ(read_law_csv(dir.path() / "b" / "law.csv").state_sequence().back(), "damaged");
+}
+
+TEST(Cli, ThreadCountDoesNotChangeLawCsv) {
+  TempDir dir;
+  for (const fs::path& file : law_examples()) {
+    SCOPED_TRACE(file.string());
+    const CliRun one = run_cdem(dir.path(), "law " + quote(file.string()) + " -o t1 --threads 1");
+    const CliRun two = run_cdem(dir.path(), "law " + quote(file.string()) + " -o t2 --threads 2");
+    ASSERT_EQ(one.status, 0) << describe(one);
+    ASSERT_EQ(two.status, 0) << describe(two);
+    const std::string a = read_text(dir.path() / "t1" / "law.csv"), b = read_text(dir.path() / "t2" / "law.csv");
+    EXPECT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << "law.csv differs between --threads 1 and --threads 2";
+  }
+}
+
+// The peer workload needs the packing in shared/peers beside the repository (CI provides it).
+TEST(Cli, BenchPrintsOneJsonLine) {
+  const fs::path packing = fs::path(CDEM_SOURCE_DIR) / ".." / "shared" / "peers" / "packing_8600.csv";
+  if (!fs::exists(packing)) GTEST_SKIP() << packing << " is absent";
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "bench " + quote(example("bench_8600.yaml")) + " --steps 3 --warmup 0 --threads 2");
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_CONTAINS(r.out, "\"particles\":8600");
+  EXPECT_CONTAINS(r.out, "\"steps\":3");
+  EXPECT_CONTAINS(r.out, "\"threads\":2");
+}
+
+}  // namespace
+}  // namespace cdem
