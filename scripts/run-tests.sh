@@ -35,5 +35,8 @@ echo "run-tests: configuring $dir (${config[*]})"
 cmake -S . -B "$dir" -G Ninja "${config[@]}" >/dev/null
 echo "run-tests: building $dir"
 ninja -C "$dir"
-echo "run-tests: testing $dir"
+# ctest -j2 already keeps both cores busy: one OpenMP thread per test unless the caller says
+# otherwise (tests of thread counts set theirs explicitly), and no spinning while waiting.
+export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
+echo "run-tests: testing $dir (OMP_NUM_THREADS=$OMP_NUM_THREADS)"
 ctest --test-dir "$dir" --output-on-failure -j2 "${ctest_args[@]}"
