@@ -38,6 +38,8 @@ if(CDEM_NATIVE)
 endif()
 # Release keeps IEEE semantics (no -ffast-math): results must not depend on the thread count.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# errno is never read: sqrt compiles to one instruction; no code traps floating-point exceptions.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 # One library holds every stage; the folders under src/ are the stages (DESIGN.md).
 file(GLOB_RECURSE CDEM_SOURCES CONFIGURE_DEPENDS src/*.cpp)

@@ -27,7 +27,7 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
   CentreCloud cloud{centres};
   CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::vector<SpherePair>> per_sphere(n);
-#pragma omp parallel
+#pragma omp parallel if (n > 2048)
   {
     std::vector<std::pair<std::uint32_t, double>> found;
     nanoflann::SearchParams params(0, 0.0f, false);

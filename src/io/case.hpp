@@ -43,7 +43,7 @@ struct OutputConfig {
 
 struct SolverConfig {
   double local_damping = 0.2;      // Cundall lambda_d (MODEL.md 1.8, 2)
-  double time_step_safety = 0.6;   // s, fraction of the critical step incl. rotation
+  double time_step_safety = 0.6;   // s (a fraction, no unit) of the critical step, rotation included
   double verlet_skin = 0.1;        // contact-detection skin, as a fraction of the mean radius
 };
 

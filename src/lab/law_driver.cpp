@@ -68,11 +68,12 @@ std::vector<LawRow> drive_law(const LawCase& law) {
 
 std::string law_csv(const std::vector<LawRow>& rows) {
   std::string out = "step,ux,uy,uz,rax,ray,raz,rbx,rby,rbz,fn,fsx,fsy,fsz,mx,my,mz,state,damage\n";
-  auto v3 = [](const Vec3& v) { return fmt::format("{:.12g},{:.12g},{:.12g}", v.x, v.y, v.z); };
+  // + 0.0 turns -0 (from -Kn * 0) into 0: the file compares as text too.
+  auto v3 = [](const Vec3& v) { return fmt::format("{:.12g},{:.12g},{:.12g}", v.x + 0.0, v.y + 0.0, v.z + 0.0); };
   for (const LawRow& r : rows)
     out += fmt::format("{},{},{},{},{:.12g},{},{},{},{:.12g}\n", r.step, v3(r.displacement_b), v3(r.rotation_a),
-                       v3(r.rotation_b), r.normal_force, v3(r.shear_force), v3(r.rolling_moment),
-                       to_string(r.state), r.damage);
+                       v3(r.rotation_b), r.normal_force + 0.0, v3(r.shear_force), v3(r.rolling_moment),
+                       to_string(r.state), r.damage + 0.0);
   return out;
 }
 

@@ -20,7 +20,8 @@ StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& gr
   const long n = static_cast<long>(p.size());
   double max_travel = 0, max_rotation = 0;
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite)
+#pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite) \
+    if (n > parallel_threshold)
   for (long i = 0; i < n; ++i) {
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
     const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
