@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                "(Omar & Daudeville 2026). SI units: m, Pa, kg, s; angles in degrees."};
   app.set_version_flag("--version", "cdem " CDEM_VERSION);
   app.require_subcommand(1);
+  cdem::add_pack_command(app);
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {

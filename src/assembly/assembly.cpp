@@ -123,9 +123,11 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
     solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
     r_max = std::max(r_max, r);
   }
-  out.compactness = solid / out.volume();
+  out.compactness = solid / (options.specimen_volume > 0 ? options.specimen_volume : out.volume());
+  if (!options.near_surface.empty() && options.near_surface.size() != n)
+    throw InputError(fmt::format("assembly: near_surface has {} flags for {} spheres", options.near_surface.size(), n));
 
-  // Interior: centres farther than 2 rmax from every face of the box (surface DEs lack neighbours).
+  // Interior: surface DEs lack neighbours, so they are left out of coordination_interior.
   std::vector<int> degree(n, 0);
   for (const auto& l : out.links) ++degree[l[0]], ++degree[l[1]];
   double interior_links = 0, interior_count = 0;
@@ -133,7 +135,10 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& c = packing.centre[i];
     bool interior = true;
-    for (int k = 0; k < 3; ++k) interior = interior && c[k] - b.lo[k] > 2 * r_max && b.hi[k] - c[k] > 2 * r_max;
+    if (!options.near_surface.empty())
+      interior = !options.near_surface[out.source_index[i]];
+    else
+      for (int k = 0; k < 3; ++k) interior = interior && c[k] - b.lo[k] > 2 * r_max && b.hi[k] - c[k] > 2 * r_max;
     if (interior) interior_links += degree[i], interior_count += 1;
     if (c.x < b.lo.x + options.platen_thickness) out.group[i] = platen_low_x;
     else if (c.x > b.hi.x - options.platen_thickness) out.group[i] = platen_high_x;

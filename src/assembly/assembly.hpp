@@ -15,6 +15,9 @@ namespace cdem {
 struct AssemblyOptions {
   double coordination = 12;        // target Z = 2 N_links / N_DE, every DE counted (CHOICE of MODEL.md)
   double platen_thickness = 0.025;  // m: DEs whose centre lies within this of an x end
+  double specimen_volume = 0;       // m^3, for the compactness; 0: the spheres' bounding box
+  std::vector<bool> near_surface;   // DEs left out of coordination_interior; empty: those within
+                                    // 2 rmax of a face of the bounding box
 };
 
 enum PlatenGroup : std::uint8_t { specimen_group = 0, platen_low_x = 1, platen_high_x = 2 };
@@ -29,7 +32,7 @@ struct Assembly {
   double coordination = 0;                           // 2 N_links / N_DE, all DEs
   double coordination_interior = 0;                  // mean links of DEs away from the bounding box faces
   Vec3 box_min, box_max;                             // bounding box of the spheres (surfaces included)
-  double compactness = 0;                            // solid volume / box volume
+  double compactness = 0;                            // solid volume / specimen volume
   double volume() const;
 };
 

@@ -2,10 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "core/error.hpp"
 #include "io/packing_csv.hpp"
+#include "lab/specimen_mesh.hpp"
 
 namespace cdem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
 
 AssemblyOptions assembly_options(const SpecimenConfig& s) {
   AssemblyOptions o;
@@ -14,12 +23,25 @@ AssemblyOptions assembly_options(const SpecimenConfig& s) {
   return o;
 }
 
-Assembly specimen_assembly(const Case& c) {
-  if (c.specimen.shape != "packing")
-    throw InputError(fmt::format("{}: specimen.shape: '{}' needs the mesh packer, which this build does not have; "
-                                 "use shape: packing with a file of x,y,z,r",
-                                 c.file, c.specimen.shape));
-  return assemble(read_packing_csv(c.specimen.file), c.material, assembly_options(c.specimen));
+SpecimenBuild build_specimen(const Case& c) {
+  SpecimenBuild b;
+  AssemblyOptions options = assembly_options(c.specimen);
+  SpherePacking packing;
+  auto t0 = Clock::now();
+  if (c.specimen.shape == "packing") {
+    packing = read_packing_csv(c.specimen.file);
+    b.seconds.emplace_back("read_packing", seconds_since(t0));
+  } else {
+    MeshedPacking m = pack_meshed_specimen(c.specimen, b.seconds);
+    packing = std::move(m.packing);
+    options.specimen_volume = m.volume;
+    options.near_surface = std::move(m.near_surface);
+  }
+  t0 = Clock::now();
+  b.assembly = assemble(packing, c.material, options);
+  b.seconds.emplace_back("assembly", seconds_since(t0));
+  b.specimen_volume = options.specimen_volume > 0 ? options.specimen_volume : b.assembly.volume();
+  return b;
 }
 
 }  // namespace cdem

@@ -1,13 +1,24 @@
-// The specimen of a case: its packing (read or generated) through the assembly.
+// The specimen of a case: its packing (read from a file, or generated from a tetrahedral mesh of
+// the geometry) through the assembly.
 #pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "assembly/assembly.hpp"
 #include "io/case.hpp"
 
 namespace cdem {
 
+struct SpecimenBuild {
+  Assembly assembly;
+  double specimen_volume = 0;                           // m^3 (mesh volume, or the bounding box)
+  std::vector<std::pair<std::string, double>> seconds;  // wall time of each stage, in order
+};
+
 AssemblyOptions assembly_options(const SpecimenConfig& specimen);
 
-// Throws InputError for a shape this build cannot make.
-Assembly specimen_assembly(const Case& c);
+// Throws InputError for bad geometry or packing input.
+SpecimenBuild build_specimen(const Case& c);
 
 }  // namespace cdem

@@ -1,0 +1,21 @@
+// A specimen from a geometry: tetrahedral mesh (Gmsh), then the Jerier packing of that mesh.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/case.hpp"
+#include "packing/sphere_packing.hpp"
+
+namespace cdem {
+
+struct MeshedPacking {
+  SpherePacking packing;
+  double volume = 0;               // of the meshed domain, m^3
+  std::vector<bool> near_surface;  // spheres within 2 rmax of the boundary
+};
+
+// Appends the wall time of each stage to `seconds`. Throws InputError for a bad geometry.
+MeshedPacking pack_meshed_specimen(const SpecimenConfig& specimen, std::vector<std::pair<std::string, double>>& seconds);
+
+}  // namespace cdem
