@@ -16,12 +16,12 @@ inline double damped_rate(double load, double rate, double inv_mass, double dt, 
 }  // namespace
 
 StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
-                              double local_damping) {
+                              double local_damping, long min_parallel_items) {
   const long n = static_cast<long>(p.size());
   double max_travel = 0, max_rotation = 0;
   bool finite = true;
 #pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite) \
-    if (n > parallel_threshold)
+    if (n > min_parallel_items)
   for (long i = 0; i < n; ++i) {
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
     const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];

@@ -15,7 +15,8 @@ struct StepMotion {
 // v+ = v- + dt F/m, x += dt v+, omega+ = omega- + dt T/I, with the local damping
 // F_k <- F_k - lambda_d |F_k| sign(v_k) per component, v_k taken on-step (v- + dt/2 F/m, as YADE).
 // Prescribed components of a velocity group are set to ramp * group velocity instead.
+// Runs on the calling thread when there are at most min_parallel_items particles.
 StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
-                              double local_damping);
+                              double local_damping, long min_parallel_items = 0);
 
 }  // namespace cdem

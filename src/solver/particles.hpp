@@ -9,9 +9,6 @@
 
 namespace cdem {
 
-// Loops over fewer items than this run on the calling thread (the result is the same either way).
-inline constexpr long parallel_threshold = 2048;
-
 struct Particles {
   std::vector<Vec3> position;          // x at time t, m
   std::vector<Vec3> initial_position;  // x at t = 0 (displacement = position - initial_position)

@@ -71,7 +71,7 @@ bool Simulation::verlet_needs_rebuild() const {
   const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
   const long n = static_cast<long>(particles_.size());
   int rebuild = 0;
-#pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > options_.min_parallel_items)
   for (long i = 0; i < n; ++i)
     rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
   return rebuild != 0;
@@ -102,7 +102,7 @@ void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::ui
   const Particles& p = particles_;
   const double dt = dt_previous_;
   std::uint64_t n_tensile = 0, n_shear = 0, n_created = 0;
-#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) if (m > parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) if (m > options_.min_parallel_items)
   for (long k = 0; k < m; ++k) {
     const std::uint32_t ia = list.a[k], ib = list.b[k];
     InteractionHistory& h = list.history[k];
@@ -132,7 +132,7 @@ void Simulation::gather() {
   const long n = static_cast<long>(particles_.size());
   const InteractionList* lists[] = {&links_, &candidates_};
   const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+#pragma omp parallel for schedule(static) if (n > options_.min_parallel_items)
   for (long i = 0; i < n; ++i) {
     Vec3 f, t;
     for (int l = 0; l < 2; ++l) {
@@ -171,7 +171,8 @@ void Simulation::step() {
   times_.gather += seconds_since(t0);
 
   t0 = Clock::now();
-  const StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping);
+  const StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping,
+                                                   options_.min_parallel_items);
   times_.integration += seconds_since(t0);
   if (!motion.finite)
     throw RunError(fmt::format("the solution became NaN or infinite at step {} (t = {:.6g} s): the time step "

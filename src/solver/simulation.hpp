@@ -21,6 +21,7 @@ struct SolverOptions {
   double max_relative_travel = 0.05;  // a particle moving more than this fraction of its radius in
                                       // one step means the scheme is unstable
   int time_step_refresh = 1000;    // steps between two time-step recomputations (also on new contacts)
+  long min_parallel_items = 2048;  // shorter loops run on the calling thread (same result either way)
 };
 
 struct PhaseTimes {  // seconds, accumulated

@@ -34,7 +34,9 @@ Outcome crush(int threads) {
   low.velocity = {3.0, 0, 0};
   high.velocity = {-3.0, 0, 0};
   low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
-  Simulation sim(testing::particles_of(a, 3900, true), testing::intact_links(a), m, SolverOptions{}, {low, high});
+  SolverOptions options;
+  options.min_parallel_items = 0;  // every loop parallel, however short
+  Simulation sim(testing::particles_of(a, 3900, true), testing::intact_links(a), m, options, {low, high});
   sim.run(3000);
   Outcome out{sim.particles(), sim.links().history, sim.failures().tensile + sim.failures().shear,
               sim.contacts_created()};
