@@ -1,0 +1,414 @@
+#include "geometry/mesher.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <clocale>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gmsh.h>
+#include <omp.h>
+
+#include "core/error.hpp"
+#include "geometry/mesh_topology.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CDEM_LSAN_SUPPRESSIONS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CDEM_LSAN_SUPPRESSIONS 1
+#endif
+#endif
+#ifdef CDEM_LSAN_SUPPRESSIONS
+// Sanitizer builds only: Gmsh 4.8 (surface meshing of curved faces) and OpenCASCADE (STEP) keep
+// a few hundred bytes past gmsh::finalize. Not ours to fix; LeakSanitizer is told to ignore
+// allocations made inside those libraries (every program that meshes links this file).
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libgmsh.so\nleak:libTK\n"; }
+#endif
+
+namespace cdem {
+namespace {
+
+// The mean edge length aimed at is h within this relative tolerance, after at most this many
+// remeshings with a corrected size, each correction and their product kept within [1/2, 2].
+constexpr double kEdgeTolerance = 0.03;
+constexpr int kMaxCorrections = 2;
+// The first size tried, as a fraction of h: Gmsh's mean edge runs 1.12 (4 tets per width) to
+// 1.30 (15 per width) times the size it is given, so most meshes need one correction only.
+constexpr double kFirstSize = 0.85;
+// A mesh of uniform size h has about kTetsPerCube tets per h^3 of volume (measured: 6 before the
+// edge correction, 9 after); one estimated above kMaxTets is refused before meshing starts.
+constexpr double kTetsPerCube = 9;
+constexpr double kMaxTets = 2e7;
+
+// The one Gmsh session of the process. Gmsh keeps global state and, after an exception inside
+// it, stays "busy" and silently ignores every later call until finalised: so each session
+// initialises it and finalises it, whatever happens in between. gmsh::initialize also sets the
+// calling thread's OpenMP thread count to 1 and the locale from the environment: both restored.
+class GmshSession {
+ public:
+  GmshSession()
+      : lock_(mutex()),
+        omp_threads_(omp_get_max_threads()),
+        omp_dynamic_(omp_get_dynamic()),
+        locale_(current_locale()) {
+    try {
+      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
+      initialized_ = true;
+      gmsh::option::setNumber("General.Terminal", 0);
+    } catch (...) {
+      close();
+      throw;
+    }
+  }
+  ~GmshSession() { close(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::string current_locale() {
+    const char* l = std::setlocale(LC_ALL, nullptr);
+    return l != nullptr ? l : "C";
+  }
+  void close() noexcept {
+    if (initialized_) {
+      initialized_ = false;
+      try {
+        gmsh::finalize();
+      } catch (...) {  // nothing sensible to do: the session is over either way
+      }
+    }
+    omp_set_num_threads(omp_threads_);
+    omp_set_dynamic(omp_dynamic_);
+    std::setlocale(LC_ALL, locale_.c_str());
+  }
+
+  std::lock_guard<std::mutex> lock_;
+  int omp_threads_;
+  int omp_dynamic_;
+  std::string locale_;
+  bool initialized_ = false;
+};
+
+// Runs f, turning what Gmsh throws (a std::string in Gmsh 4.8) into InputError (a user file)
+// or RunError (a built-in shape: Gmsh failed on a geometry it should handle).
+template <class F>
+auto gmsh_call(const std::string& source, bool user_input, const char* what, F&& f) -> decltype(f()) {
+  auto fail = [&](const std::string& message) {
+    const std::string text = fmt::format("{}: Gmsh failed while {}: {}", source, what, message);
+    if (user_input) throw InputError(text + " (fix the file, or open it in Gmsh to see where it fails)");
+    throw RunError(text);
+  };
+  try {
+    return f();
+  } catch (const std::string& message) {
+    fail(message);
+  } catch (const char* message) {
+    fail(message);
+  }
+  throw RunError("unreachable");  // fail() always throws
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool positive_finite(double v) { return std::isfinite(v) && v > 0; }
+
+void require_positive(double v, const char* key, const char* what) {
+  if (!positive_finite(v)) throw InputError(fmt::format("{}: expected a positive {} (m), got {}", key, what, v));
+}
+
+const char* size_key(const SpecimenConfig& s) {
+  return s.element_size ? "specimen.element_size" : "specimen.tets_per_width";
+}
+
+void check_tet_count(const SpecimenConfig& s, double volume, double h) {
+  const double estimate = kTetsPerCube * volume / (h * h * h);
+  if (estimate > kMaxTets)
+    throw InputError(fmt::format("{}: an element size of {:.4g} m would make about {:.3g} tetrahedra (the limit is "
+                                 "{:.3g}): give a larger specimen.element_size or a smaller specimen.tets_per_width",
+                                 size_key(s), h, estimate, kMaxTets));
+}
+
+// The options of every meshing, set after any file is read so that they override its own.
+void set_mesh_options() {
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::option::setNumber("Mesh.RandomSeed", 1);
+  gmsh::option::setNumber("Mesh.Algorithm", 6);    // 2D: Frontal-Delaunay
+  // 3D: Delaunay. HXT (10) is 2-3 times faster but, in Gmsh 4.8, not reproducible even on one thread.
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+  gmsh::option::setNumber("Mesh.Optimize", 1);
+  gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
+  gmsh::option::setNumber("Mesh.ElementOrder", 1);
+  gmsh::option::setNumber("Mesh.RecombineAll", 0);
+  gmsh::option::setNumber("Mesh.Recombine3DAll", 0);
+  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFactor", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+}
+
+// Refuses volume elements other than linear tetrahedra (they would leave holes in the volume).
+void refuse_other_volume_elements(const std::string& source) {
+  std::vector<int> types;
+  gmsh::model::mesh::getElementTypes(types, 3);
+  for (int type : types) {
+    if (type == 4) continue;
+    std::string name;
+    int dim = 0, order = 0, n_nodes = 0, n_primary = 0;
+    std::vector<double> local;
+    gmsh::model::mesh::getElementProperties(type, name, dim, order, n_nodes, local, n_primary);
+    throw InputError(fmt::format("{}: the volume mesh has elements of type '{}' (Gmsh type {}): cdem takes only "
+                                 "linear (4-node) tetrahedra; mesh it with Mesh.ElementOrder = 1 and no "
+                                 "recombination (Mesh.RecombineAll = 0)",
+                                 source, name, type));
+  }
+}
+
+// The linear tets of the current Gmsh model, nodes renumbered densely (in tag order, used nodes
+// only), each tet positively oriented.
+TetMesh extract_tets(const std::string& source) {
+  std::vector<std::size_t> element_tags, element_nodes;
+  gmsh::model::mesh::getElementsByType(4, element_tags, element_nodes);
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coord, parametric;
+  gmsh::model::mesh::getNodes(node_tags, coord, parametric, -1, -1, false, false);
+
+  std::vector<std::size_t> used = element_nodes;
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  if (used.size() > std::numeric_limits<std::uint32_t>::max())
+    throw InputError(fmt::format("{}: the mesh has {} nodes, more than 2^32 - 1", source, used.size()));
+
+  std::vector<std::pair<std::size_t, std::size_t>> position(node_tags.size());  // tag, index in coord
+  for (std::size_t i = 0; i < node_tags.size(); ++i) position[i] = {node_tags[i], i};
+  std::sort(position.begin(), position.end());
+
+  TetMesh mesh;
+  mesh.nodes.resize(used.size());
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const auto it = std::lower_bound(position.begin(), position.end(), std::pair<std::size_t, std::size_t>{used[i], 0});
+    if (it == position.end() || it->first != used[i])
+      throw InputError(fmt::format("{}: a tetrahedron refers to node {}, which the file does not define", source, used[i]));
+    const std::size_t k = 3 * it->second;
+    mesh.nodes[i] = {coord[k], coord[k + 1], coord[k + 2]};
+  }
+  const std::size_t n_tets = element_tags.size();
+  mesh.tets.resize(n_tets);
+  for (std::size_t t = 0; t < n_tets; ++t) {
+    auto& tet = mesh.tets[t];
+    for (std::size_t j = 0; j < 4; ++j) {
+      const std::size_t tag = element_nodes[4 * t + j];
+      tet[j] = static_cast<std::uint32_t>(std::lower_bound(used.begin(), used.end(), tag) - used.begin());
+    }
+    if (tet_volume(mesh, t) < 0) std::swap(tet[2], tet[3]);
+  }
+  return mesh;
+}
+
+// Meshes the volume(s) of the current model with uniform size, correcting the size until the
+// mean edge length is within kEdgeTolerance of h (keeping the closest of the meshes made).
+TetMesh mesh_model(double h, const std::string& source, bool user_input) {
+  return gmsh_call(source, user_input, "meshing the volume", [&] {
+    set_mesh_options();
+    double size = kFirstSize * h;
+    TetMesh best;
+    double best_error = std::numeric_limits<double>::infinity();
+    for (int pass = 0; pass <= kMaxCorrections; ++pass) {
+      gmsh::model::mesh::clear();
+      gmsh::option::setNumber("Mesh.MeshSizeMin", size);
+      gmsh::option::setNumber("Mesh.MeshSizeMax", size);
+      gmsh::model::mesh::generate(3);
+      refuse_other_volume_elements(source);
+      TetMesh mesh = extract_tets(source);
+      const double mean = mean_edge_length(mesh);
+      const double error = std::fabs(mean / h - 1);
+      const bool done = !(mean > 0) || error <= kEdgeTolerance;
+      if (error < best_error || best.tets.empty()) {
+        best_error = error;
+        best = std::move(mesh);
+      }
+      if (done) break;
+      size = std::clamp(size * std::clamp(h / mean, 0.5, 2.0), 0.5 * h, 2.0 * h);
+    }
+    return best;
+  });
+}
+
+std::string box_source(const SpecimenConfig& s) {
+  return fmt::format("specimen (box {} x {} x {} m)", s.size[0], s.size[1], s.size[2]);
+}
+
+TetMesh mesh_box(const SpecimenConfig& s) {
+  for (double v : s.size) require_positive(v, "specimen.size", "length for each of x, y, z");
+  const double h = target_element_size(s, std::min(s.size[1], s.size[2]));
+  check_tet_count(s, s.size[0] * s.size[1] * s.size[2], h);
+  const std::string source = box_source(s);
+  GmshSession session;
+  gmsh_call(source, false, "making the box", [&] {
+    gmsh::model::add("box");
+    gmsh::model::occ::addBox(0, 0, 0, s.size[0], s.size[1], s.size[2]);
+    gmsh::model::occ::synchronize();
+  });
+  TetMesh mesh = mesh_model(h, source, false);
+  check_tet_mesh(mesh, source);
+  return mesh;
+}
+
+TetMesh mesh_cylinder(const SpecimenConfig& s) {
+  require_positive(s.diameter, "specimen.diameter", "diameter");
+  require_positive(s.height, "specimen.height", "height");
+  const double h = target_element_size(s, s.diameter);
+  check_tet_count(s, s.diameter * s.diameter * s.height, h);
+  const std::string source = fmt::format("specimen (cylinder, diameter {} m, height {} m)", s.diameter, s.height);
+  GmshSession session;
+  gmsh_call(source, false, "making the cylinder", [&] {
+    gmsh::model::add("cylinder");
+    gmsh::model::occ::addCylinder(0, 0, 0, s.height, 0, 0, s.diameter / 2);
+    gmsh::model::occ::synchronize();
+  });
+  TetMesh mesh = mesh_model(h, source, false);
+  check_tet_mesh(mesh, source);
+  return mesh;
+}
+
+// A .geo or STEP file: read, measured, meshed.
+TetMesh mesh_geometry_file(const SpecimenConfig& s, const std::string& source, bool step) {
+  GmshSession session;
+  double width = 0, volume = 0;
+  gmsh_call(source, true, "reading the geometry", [&] {
+    gmsh::option::setString("Geometry.OCCTargetUnit", "M");  // STEP files carry their unit
+    if (step) {  // gmsh::open would take a .Step (mixed case) for a .geo script
+      gmsh::model::add("step");
+      gmsh::vectorpair shapes;
+      gmsh::model::occ::importShapes(s.file, shapes, true, "step");
+      gmsh::model::occ::synchronize();
+    } else {
+      gmsh::open(s.file);
+    }
+    gmsh::vectorpair volumes;
+    gmsh::model::getEntities(volumes, 3);
+    if (volumes.empty())
+      throw InputError(fmt::format("{}: the geometry defines no volume: define a closed solid (in a .geo: "
+                                   "Volume, or with SetFactory(\"OpenCASCADE\") Box, Cylinder, ...)",
+                                   source));
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
+    for (const auto& [dim, tag] : volumes) {
+      double b[6];
+      gmsh::model::getBoundingBox(dim, tag, b[0], b[1], b[2], b[3], b[4], b[5]);
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], b[i]);
+        hi[i] = std::max(hi[i], b[i + 3]);
+      }
+    }
+    width = std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    if (!positive_finite(width))
+      throw InputError(fmt::format("{}: the geometry's bounding box has a zero or undefined extent ({})", source, width));
+  });
+  const double h = target_element_size(s, width);
+  check_tet_count(s, volume, h);
+  TetMesh mesh = mesh_model(h, source, true);
+  check_tet_mesh(mesh, source);
+  return mesh;
+}
+
+// An existing .msh: read as it is.
+TetMesh read_mesh_file(const SpecimenConfig& s, const std::string& source) {
+  GmshSession session;
+  TetMesh mesh = gmsh_call(source, true, "reading the mesh", [&] {
+    gmsh::open(s.file);
+    refuse_other_volume_elements(source);
+    TetMesh m = extract_tets(source);
+    if (m.tets.empty()) {
+      std::vector<int> surface;
+      gmsh::model::mesh::getElementTypes(surface, 2);
+      throw InputError(fmt::format("{}: the file has no tetrahedra{}: give a volume mesh (gmsh -3 file.geo -o "
+                                   "file.msh) or the geometry itself (.geo, .step)",
+                                   source, surface.empty() ? "" : " (only a surface mesh)"));
+    }
+    return m;
+  });
+  check_tet_mesh(mesh, source);
+  return mesh;
+}
+
+TetMesh mesh_file(const SpecimenConfig& s) {
+  if (s.file.empty()) throw InputError("specimen.file: shape 'mesh' needs a file (.geo, .step, .stp or .msh)");
+  const std::string source = fmt::format("specimen.file '{}'", s.file);
+  const std::string ext = lower(std::filesystem::path(s.file).extension().string());
+  if (ext != ".geo" && ext != ".step" && ext != ".stp" && ext != ".msh")
+    throw InputError(fmt::format("{}: unknown extension '{}': expected a Gmsh geometry (.geo), a STEP file "
+                                 "(.step, .stp) or a Gmsh tetrahedral mesh (.msh)",
+                                 source, std::filesystem::path(s.file).extension().string()));
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.file, ec) || !std::ifstream(s.file))
+    throw InputError(fmt::format("{}: cannot read the file (no such file, or not readable)", source));
+  return ext == ".msh" ? read_mesh_file(s, source) : mesh_geometry_file(s, source, ext != ".geo");
+}
+
+}  // namespace
+
+double target_element_size(const SpecimenConfig& s, double width) {
+  if (s.element_size) {
+    require_positive(*s.element_size, "specimen.element_size", "element size");
+    return *s.element_size;
+  }
+  if (!positive_finite(s.tets_per_width))
+    throw InputError(fmt::format("specimen.tets_per_width: expected a positive number, got {}", s.tets_per_width));
+  return width / s.tets_per_width;
+}
+
+TetMesh mesh_specimen(const SpecimenConfig& s) {
+  if (s.shape == "box") return mesh_box(s);
+  if (s.shape == "cylinder") return mesh_cylinder(s);
+  if (s.shape == "mesh") return mesh_file(s);
+  if (s.shape == "packing")
+    throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
+  throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
+}
+
+void write_msh(const TetMesh& mesh, const std::string& path) {
+  const std::string source = fmt::format("writing the mesh '{}'", path);
+  std::error_code ec;
+  std::filesystem::remove(path, ec);  // so that a file left from before cannot pass for the new one
+  GmshSession session;
+  gmsh_call(source, false, "writing the mesh", [&] {
+    gmsh::model::add("cdem");
+    const int volume = gmsh::model::addDiscreteEntity(3);
+    std::vector<std::size_t> node_tags(mesh.nodes.size());
+    std::vector<double> coord(3 * mesh.nodes.size());
+    for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+      node_tags[i] = i + 1;
+      for (int k = 0; k < 3; ++k) coord[3 * i + static_cast<std::size_t>(k)] = mesh.nodes[i][k];
+    }
+    gmsh::model::mesh::addNodes(3, volume, node_tags, coord);
+    std::vector<std::size_t> element_tags(mesh.tets.size()), element_nodes(4 * mesh.tets.size());
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      element_tags[t] = t + 1;
+      for (std::size_t j = 0; j < 4; ++j) element_nodes[4 * t + j] = std::size_t{mesh.tets[t][j]} + 1;
+    }
+    gmsh::model::mesh::addElementsByType(volume, 4, element_tags, element_nodes);
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::option::setNumber("Mesh.Binary", 1);
+    gmsh::option::setNumber("Mesh.SaveAll", 1);
+    gmsh::write(path);
+  });
+  if (!std::filesystem::is_regular_file(path, ec)) throw RunError(fmt::format("cannot write the mesh '{}'", path));
+}
+
+}  // namespace cdem

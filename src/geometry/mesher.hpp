@@ -1,0 +1,50 @@
+// The geometry stage: the specimen's tetrahedral mesh, made by Gmsh (C++ API, OpenCASCADE kernel).
+//
+//   box       [0, Lx] x [0, Ly] x [0, Lz] with size = [Lx, Ly, Lz]; x is the loading axis.
+//   cylinder  axis x from x = 0 to x = height, centred on y = z = 0, radius diameter / 2.
+//   mesh      specimen.file, chosen by its extension (case-insensitive):
+//               .geo          Gmsh geometry script, coordinates in metres, meshed here;
+//               .step / .stp  CAD, converted to metres from the unit the file declares, meshed here
+//                             (Gmsh itself labels the STEP files it writes millimetres: write them
+//                             with Geometry.OCCTargetUnit = "M" so that they read back in metres);
+//               .msh          an existing tetrahedral mesh, taken as it is (no re-meshing).
+//
+// Element size: h = smallest width / tets_per_width (box: min(Ly, Lz); cylinder: diameter; user
+// geometry: the smallest extent of its bounding box), or element_size when given; the mesh's
+// mean edge length is aimed at h within 3 %. Gmsh's mean edge runs 12-30 % longer than the size
+// it is given (more on finer meshes), so the volume is meshed with a uniform size (Mesh.MeshSizeMin
+// = Max, which overrides any sizes a .geo sets) of 0.85 h, then remeshed with a corrected size,
+// at most twice, until the mean edge is within 3 % of h (the closest mesh is kept). The paper's
+// reference, 4 tets across the 0.20 m width of a 0.45 x 0.20 x 0.20 m box, thus has a mean edge
+// of 0.05 m. Curved boundaries are faceted at that size (a cylinder at 4 tets per diameter has
+// about 2 % less volume than the round one). A size that would make over 2e7 tets is refused.
+//
+// Meshing is deterministic: one thread, fixed seeds, no configuration files read; the same
+// input gives the same nodes and tets, bit for bit, on the same build.
+//
+// Gmsh is a process-wide singleton: each call holds a lock, initialises it, and finalises it
+// before returning (also when it throws), restoring the calling thread's OpenMP thread count and
+// the C locale, which gmsh::initialize changes. Calls from several threads run one at a time.
+#pragma once
+#include <string>
+
+#include "geometry/tet_mesh.hpp"
+#include "io/case.hpp"
+
+namespace cdem {
+
+// The specimen's mesh: only the linear tetrahedra (Gmsh element type 4) of the volume(s), nodes
+// renumbered densely from 0 in Gmsh's node-tag order keeping only nodes some tet uses, every tet
+// positively oriented, and check_tet_mesh passed. Throws InputError (naming the specimen key and
+// the fix) for a bad shape, size or file, a file Gmsh cannot read, one with no volume, a .msh
+// without tetrahedra or with other volume elements, or a mesh that is not a closed valid volume.
+TetMesh mesh_specimen(const SpecimenConfig& specimen);
+
+// The element size h (m) mesh_specimen aims at for a geometry whose smallest width is `width`.
+double target_element_size(const SpecimenConfig& specimen, double width);
+
+// Writes the mesh as a Gmsh MSH 4.1 binary file (nodes tagged 1..n in order, tets 1..m in order),
+// which mesh_specimen reads back to the identical TetMesh. Throws RunError if it cannot write.
+void write_msh(const TetMesh& mesh, const std::string& path);
+
+}  // namespace cdem
