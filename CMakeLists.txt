@@ -23,6 +23,7 @@ find_package(nlohmann_json REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)   # Gmsh C++ API (libgmsh-dev): the geometry stage
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)   # header-only (libcgal-dev): Delaunay densification of the packing
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CDEM_WERROR)
@@ -51,6 +52,7 @@ add_library(cdem_core STATIC ${CDEM_SOURCES})
 target_include_directories(cdem_core PUBLIC src)
 target_compile_definitions(cdem_core PUBLIC CDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cdem_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(cdem_core PRIVATE CGAL::CGAL)  # for src/packing/delaunay.cpp; brings GMP/MPFR and -frounding-math
 target_include_directories(cdem_core SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
 target_link_libraries(cdem_core PUBLIC ${GMSH_LIBRARY})
 
