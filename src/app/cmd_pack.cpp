@@ -35,6 +35,10 @@ nlohmann::ordered_json packing_report(const SpecimenBuild& b) {
   nlohmann::ordered_json seconds = nlohmann::ordered_json::object();
   for (const auto& [stage, t] : b.seconds) seconds[stage] = t;
   j["seconds"] = seconds;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const PackingStage& st : b.packing_stages)
+    stages.push_back({{"stage", st.name}, {"n_particles", st.count}, {"compactness", st.compactness}});
+  j["packing_stages"] = stages;
   return j;
 }
 

@@ -51,4 +51,23 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
   return pairs;
 }
 
+std::vector<std::vector<std::uint32_t>> points_within(const std::vector<Vec3>& targets,
+                                                      const std::vector<Vec3>& queries,
+                                                      const std::vector<double>& reach) {
+  std::vector<std::vector<std::uint32_t>> out(queries.size());
+  if (targets.empty()) return out;
+  CentreCloud cloud{targets};
+  CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::vector<std::pair<std::uint32_t, double>> found;
+  const nanoflann::SearchParams params(0, 0.0f, false);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    const double query[3] = {queries[q].x, queries[q].y, queries[q].z};
+    found.clear();
+    tree.radiusSearch(query, reach[q] * reach[q], found, params);
+    for (const auto& f : found) out[q].push_back(f.first);
+    std::sort(out[q].begin(), out[q].end());
+  }
+  return out;
+}
+
 }  // namespace cdem

@@ -19,3 +19,12 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
                                             double scale, double pad);
 
 }  // namespace cdem
+
+namespace cdem {
+
+// For each query point q, the indices of the target points within reach[q] of it, ascending.
+std::vector<std::vector<std::uint32_t>> points_within(const std::vector<Vec3>& targets,
+                                                      const std::vector<Vec3>& queries,
+                                                      const std::vector<double>& reach);
+
+}  // namespace cdem

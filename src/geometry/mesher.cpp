@@ -37,16 +37,9 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libgmsh.so\n
 namespace cdem {
 namespace {
 
-// The mean edge length aimed at is h within this relative tolerance, after at most this many
-// remeshings with a corrected size, each correction and their product kept within [1/2, 2].
-constexpr double kEdgeTolerance = 0.03;
-constexpr int kMaxCorrections = 2;
-// The first size tried, as a fraction of h: Gmsh's mean edge runs 1.12 (4 tets per width) to
-// 1.30 (15 per width) times the size it is given, so most meshes need one correction only.
-constexpr double kFirstSize = 0.85;
-// A mesh of uniform size h has about kTetsPerCube tets per h^3 of volume (measured: 6 before the
-// edge correction, 9 after); one estimated above kMaxTets is refused before meshing starts.
-constexpr double kTetsPerCube = 9;
+// A mesh of uniform size h has about kTetsPerCube tets per h^3 of volume (measured: 6); one
+// estimated above kMaxTets is refused before meshing starts.
+constexpr double kTetsPerCube = 6;
 constexpr double kMaxTets = 2e7;
 
 // The one Gmsh session of the process. Gmsh keeps global state and, after an exception inside
@@ -219,32 +212,19 @@ TetMesh extract_tets(const std::string& source) {
   return mesh;
 }
 
-// Meshes the volume(s) of the current model with uniform size, correcting the size until the
-// mean edge length is within kEdgeTolerance of h (keeping the closest of the meshes made).
+// Meshes the volume(s) of the current model with the uniform element size h. This is the size the
+// paper's "tets per width" refers to: its reference (4 across 0.20 m, h = 0.05 m) gives Gmsh a mean
+// edge about 1.2 h, and a packing of about 9 000 spheres of 0.6 cm, as the paper's 8 630 of 0.58 cm
+// (Table 7). Aiming the mean edge itself at h would double the sphere count.
 TetMesh mesh_model(double h, const std::string& source, bool user_input) {
   return gmsh_call(source, user_input, "meshing the volume", [&] {
     set_mesh_options();
-    double size = kFirstSize * h;
-    TetMesh best;
-    double best_error = std::numeric_limits<double>::infinity();
-    for (int pass = 0; pass <= kMaxCorrections; ++pass) {
-      gmsh::model::mesh::clear();
-      gmsh::option::setNumber("Mesh.MeshSizeMin", size);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", size);
-      gmsh::model::mesh::generate(3);
-      refuse_other_volume_elements(source);
-      TetMesh mesh = extract_tets(source);
-      const double mean = mean_edge_length(mesh);
-      const double error = std::fabs(mean / h - 1);
-      const bool done = !(mean > 0) || error <= kEdgeTolerance;
-      if (error < best_error || best.tets.empty()) {
-        best_error = error;
-        best = std::move(mesh);
-      }
-      if (done) break;
-      size = std::clamp(size * std::clamp(h / mean, 0.5, 2.0), 0.5 * h, 2.0 * h);
-    }
-    return best;
+    gmsh::model::mesh::clear();
+    gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+    gmsh::model::mesh::generate(3);
+    refuse_other_volume_elements(source);
+    return extract_tets(source);
   });
 }
 

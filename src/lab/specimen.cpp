@@ -36,6 +36,7 @@ SpecimenBuild build_specimen(const Case& c) {
     packing = std::move(m.packing);
     options.specimen_volume = m.volume;
     options.near_surface = std::move(m.near_surface);
+    b.packing_stages = std::move(m.stats.stages);
   }
   t0 = Clock::now();
   b.assembly = assemble(packing, c.material, options);

@@ -7,6 +7,7 @@
 
 #include "assembly/assembly.hpp"
 #include "io/case.hpp"
+#include "packing/jerier.hpp"
 
 namespace cdem {
 
@@ -14,6 +15,7 @@ struct SpecimenBuild {
   Assembly assembly;
   double specimen_volume = 0;                           // m^3 (mesh volume, or the bounding box)
   std::vector<std::pair<std::string, double>> seconds;  // wall time of each stage, in order
+  std::vector<PackingStage> packing_stages;             // generated packings only
 };
 
 AssemblyOptions assembly_options(const SpecimenConfig& specimen);

@@ -1,14 +1,60 @@
 #include "lab/specimen_mesh.hpp"
 
-#include <fmt/format.h>
+#include <algorithm>
+#include <chrono>
 
-#include "core/error.hpp"
+#include "core/pair_search.hpp"
+#include "geometry/mesh_topology.hpp"
+#include "geometry/mesher.hpp"
+#include "geometry/point_triangle.hpp"
+#include "packing/jerier.hpp"
 
 namespace cdem {
+namespace {
 
-MeshedPacking pack_meshed_specimen(const SpecimenConfig& s, std::vector<std::pair<std::string, double>>&) {
-  throw InputError(fmt::format("specimen.shape: '{}' needs the mesh packer, which this build does not have yet; "
-                               "use shape: packing with a file of x,y,z,r", s.shape));
+// Spheres whose centre lies within 2 rmax of a boundary triangle: surface DEs, whose links are cut
+// by the boundary.
+std::vector<bool> spheres_near_boundary(const SpherePacking& p, const TetMesh& mesh) {
+  const auto faces = boundary_faces(mesh);
+  std::vector<Vec3> centroid(faces.size());
+  double face_reach = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& v = faces[f].nodes;
+    centroid[f] = (mesh.nodes[v[0]] + mesh.nodes[v[1]] + mesh.nodes[v[2]]) / 3.0;
+    for (int k = 0; k < 3; ++k) face_reach = std::max(face_reach, norm(mesh.nodes[v[k]] - centroid[f]));
+  }
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  const std::vector<double> reach(p.size(), 2 * r_max + face_reach);
+  const auto near = points_within(centroid, p.centre, reach);
+  std::vector<bool> out(p.size(), false);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t f : near[i]) {
+      const auto& v = faces[f].nodes;
+      if (point_triangle_distance(p.centre[i], mesh.nodes[v[0]], mesh.nodes[v[1]], mesh.nodes[v[2]]) < 2 * r_max) {
+        out[i] = true;
+        break;
+      }
+    }
+  return out;
+}
+
+}  // namespace
+
+MeshedPacking pack_meshed_specimen(const SpecimenConfig& s, std::vector<std::pair<std::string, double>>& seconds) {
+  auto t0 = std::chrono::steady_clock::now();
+  const TetMesh mesh = mesh_specimen(s);
+  seconds.emplace_back("mesh", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  JerierOptions options;
+  options.radius_ratio = s.radius_ratio;
+  options.seed = s.seed;
+  MeshedPacking out;
+  out.packing = jerier_packing(mesh, options, &out.stats);
+  for (const PackingStage& stage : out.stats.stages) seconds.emplace_back("packing_" + stage.name, stage.seconds);
+  out.volume = total_volume(mesh);
+  t0 = std::chrono::steady_clock::now();
+  out.near_surface = spheres_near_boundary(out.packing, mesh);
+  seconds.emplace_back("surface", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return out;
 }
 
 }  // namespace cdem

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/case.hpp"
+#include "packing/jerier.hpp"
 #include "packing/sphere_packing.hpp"
 
 namespace cdem {
@@ -13,6 +14,7 @@ struct MeshedPacking {
   SpherePacking packing;
   double volume = 0;               // of the meshed domain, m^3
   std::vector<bool> near_surface;  // spheres within 2 rmax of the boundary
+  PackingStats stats;              // count, compactness and time after each stage
 };
 
 // Appends the wall time of each stage to `seconds`. Throws InputError for a bad geometry.

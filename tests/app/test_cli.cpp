@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "io/case.hpp"
+#include "app/cli_runner.hpp"
 #include "io/yaml_test_files.hpp"
 
 namespace cdem {
@@ -26,38 +27,6 @@ namespace fs = std::filesystem;
 using test::TempDir;
 
 const std::string law_csv_header = "step,ux,uy,uz,rax,ray,raz,rbx,rby,rbz,fn,fsx,fsy,fsz,mx,my,mz,state,damage";
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct CliRun {
-  int status = -1;  // the exit status, -1 when killed by a signal
-  std::string out, err;
-};
-
-// Runs `cdem ARGS` with `dir` as the working folder; ARGS is shell text (quote paths with quote()).
-CliRun run_cdem(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd " + quote(dir.string()) + " && " + quote(CDEM_BINARY) + " " + args +
-                          " >cdem.stdout 2>cdem.stderr";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_text(dir / "cdem.stdout");
-  r.err = read_text(dir / "cdem.stderr");
-  return r;
-}
-
-std::string describe(const CliRun& r) { return "exit " + std::to_string(r.status) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err; }
-
-std::string example(const std::string& name) { return std::string(CDEM_SOURCE_DIR) + "/examples/" + name; }
 
 std::vector<fs::path> law_examples() {
   std::vector<fs::path> files;
