@@ -4,6 +4,7 @@
 #
 # The main job:
 #   - every examples/law_*.yaml through `build/cdem law` into out/law/<name>/ (one line per law);
+#   - the paper's reference specimen through `build/cdem pack` into out/pack/;
 #   - once the virtual lab exists (`cdem run`) and examples/c50_reference.yaml is there, the
 #     reference C50 compression and tension tests: `build/cdem run examples/c50_reference.yaml
 #     -o out/c50_reference`.
@@ -28,6 +29,9 @@ for law in "${laws[@]}"; do
   printf '%-24s ' "$name"
   "$cdem" law "$law" -o "out/law/$name" "$@" || { status=$?; echo "main-job: $law failed (exit $status)" >&2; }
 done
+
+echo "main-job: the paper's reference specimen (cdem pack examples/specimen_c50_box.yaml -> out/pack/)"
+"$cdem" pack examples/specimen_c50_box.yaml -o out/pack "$@" || { status=$?; echo "main-job: pack failed (exit $status)" >&2; }
 
 reference=examples/c50_reference.yaml
 if "$cdem" run --help >/dev/null 2>&1 && [ -f "$reference" ]; then
