@@ -1,0 +1,74 @@
+// Specimens of other shapes than a box go through the same mesh -> packing -> links chain with the
+// same guarantees: every sphere inside the solid, none in an opening, Z on target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "lab/specimen.hpp"
+
+namespace cdem {
+namespace {
+
+// 1e-4 rmin: the packing's overlap tolerance, also its tolerance against the boundary.
+double tolerance(const Assembly& a) {
+  double r_min = a.spheres.radius.front();
+  for (double r : a.spheres.radius) r_min = std::min(r_min, r);
+  return 1e-4 * r_min;
+}
+
+TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
+  Case c;
+  c.specimen.shape = "cylinder";
+  c.specimen.diameter = 0.06;
+  c.specimen.height = 0.12;
+  c.specimen.tets_per_width = 3;
+  c.specimen.platen_thickness = 0.01;
+  const SpecimenBuild b = build_specimen(c);
+  const Assembly& a = b.assembly;
+  ASSERT_GT(a.spheres.size(), 100u);
+  const double tol = tolerance(a);
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) {
+    const Vec3& p = a.spheres.centre[i];
+    const double r = a.spheres.radius[i];
+    ASSERT_LE(std::hypot(p.y, p.z) + r, 0.03 + tol) << i;
+    ASSERT_GE(p.x - r, -tol) << i;
+    ASSERT_LE(p.x + r, 0.12 + tol) << i;
+  }
+  EXPECT_NEAR(a.coordination, 12, 0.05);
+  EXPECT_GE(a.compactness, 0.58);  // of the faceted volume; 0.626 at 4 tets per diameter on 0.16 m
+  // The faceted volume is below the round one: about 5 % at 3 tets per diameter.
+  EXPECT_LT(b.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12);
+  EXPECT_GT(b.specimen_volume, 0.9 * std::numbers::pi * 0.03 * 0.03 * 0.12);
+}
+
+TEST(LabSpecimen, HoledPlateLeavesItsOpeningEmpty) {
+  Case c;
+  c.specimen.shape = "mesh";
+  c.specimen.file = std::string(CDEM_SOURCE_DIR) + "/examples/specimen_holed_plate.geo";
+  c.specimen.element_size = 0.03;  // the hole's circumference, 0.19 m, gets at least 5 facets
+  c.specimen.platen_thickness = 0.02;
+  const SpecimenBuild b = build_specimen(c);
+  const Assembly& a = b.assembly;
+  ASSERT_GT(a.spheres.size(), 100u);
+  const double tol = tolerance(a);
+  const double hole = 0.03;                             // radius, axis along z through (0.20, 0.10)
+  const double facet_depth = hole * (1 - std::cos(std::numbers::pi / 5));  // chord depth of a pentagon
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) {
+    const Vec3& p = a.spheres.centre[i];
+    const double r = a.spheres.radius[i];
+    const double size[3] = {0.40, 0.20, 0.10};
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(p[k] - r, -tol) << i;
+      ASSERT_LE(p[k] + r, size[k] + tol) << i;
+    }
+    // The meshed opening holds the polygon inscribed in the circle (at least a pentagon): no sphere
+    // may reach inside that polygon's inscribed circle.
+    const double from_axis = std::hypot(p.x - 0.20, p.y - 0.10);
+    ASSERT_GE(from_axis - r, hole - facet_depth - tol) << "sphere " << i << " reaches into the opening";
+  }
+  EXPECT_NEAR(a.coordination, 12, 0.05);
+}
+
+}  // namespace
+}  // namespace cdem
