@@ -1,11 +1,12 @@
-// What the packing needs to know about a tet mesh (MODEL.md 3, step 1): unique edges and faces,
-// the boundary faces oriented outward, the shortest edge at each node, the mean edge length L
-// and the volume. Private to the packing; the geometry stage may later provide the same.
+// What the packing needs to know about a tet mesh (MODEL.md 3, step 1), gathered once: unique
+// edges and faces, the boundary faces oriented outward, the shortest edge at each node, the mean
+// edge length L and the volume. All but the face list come from the geometry stage's topology.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "geometry/mesh_topology.hpp"
 #include "geometry/tet_mesh.hpp"
 
 namespace cdem::packing {
@@ -20,10 +21,12 @@ struct MeshInfo {
   Vec3 lo, hi;                                      // bounding box of the nodes used by tets
 };
 
-double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);  // signed
+inline double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {  // signed
+  return tet_signed_volume(a, b, c, d);
+}
 
-// Throws InputError if the mesh has no tet, an index out of range, or a tet that is not
-// positively oriented, or if a face is shared by more than two tets.
+// Throws InputError for a mesh check_tet_mesh refuses (no tet, an index out of range, a tet not
+// positively oriented, a face shared by more than two tets, ...).
 MeshInfo analyse_mesh(const TetMesh& mesh);
 
 }  // namespace cdem::packing
