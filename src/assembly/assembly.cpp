@@ -98,15 +98,21 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
   const SpherePacking& packing = out.spheres;
   const auto candidates = sphere_pairs_within(packing.centre, packing.radius, max_lambda, 0.0);
   std::vector<double> ratio(candidates.size());
-  for (std::size_t k = 0; k < candidates.size(); ++k)
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
     ratio[k] = candidates[k].distance / (packing.radius[candidates[k].a] + packing.radius[candidates[k].b]);
+    if (ratio[k] < 1e-6)  // no normal, and Kn = E Sint / D_init would be infinite
+      throw InputError(fmt::format("spheres {} and {} of the packing have the same centre (distance {:.3g} m): "
+                                   "remove the duplicate", out.source_index[candidates[k].a],
+                                   out.source_index[candidates[k].b], candidates[k].distance));
+  }
   std::vector<double> sorted_ratio = ratio;
   std::sort(sorted_ratio.begin(), sorted_ratio.end());
   if (2.0 * static_cast<double>(sorted_ratio.size()) / static_cast<double>(n) < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
                                  "reaches Z = {:.2f}); lower it or use a denser packing",
                                  options.coordination, max_lambda, 2.0 * sorted_ratio.size() / n));
-  out.lambda = find_lambda(sorted_ratio, n, options.coordination);
+  // lambda >= 1 (MODEL.md 1.2): overlapping pairs are always linked, so that no contact starts prestressed.
+  out.lambda = std::max(1.0, find_lambda(sorted_ratio, n, options.coordination));
 
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (ratio[k] > out.lambda) continue;
@@ -123,7 +129,8 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
     solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
     r_max = std::max(r_max, r);
   }
-  out.compactness = solid / (options.specimen_volume > 0 ? options.specimen_volume : out.volume());
+  out.specimen_volume = options.specimen_volume > 0 ? options.specimen_volume : out.volume();
+  out.compactness = solid / out.specimen_volume;
   if (!options.near_surface.empty() && options.near_surface.size() != n)
     throw InputError(fmt::format("assembly: near_surface has {} flags for {} spheres", options.near_surface.size(), n));
 

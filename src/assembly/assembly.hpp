@@ -28,10 +28,11 @@ struct Assembly {
   std::vector<std::array<std::uint32_t, 2>> links;  // a < b, sorted
   std::vector<InteractionConstants> constants;       // one per link
   std::vector<std::uint8_t> group;                   // PlatenGroup of each DE
-  double lambda = 1;                                 // interaction coefficient reached
+  double lambda = 1;                                 // interaction coefficient reached (>= 1)
   double coordination = 0;                           // 2 N_links / N_DE, all DEs
   double coordination_interior = 0;                  // mean links of DEs away from the bounding box faces
   Vec3 box_min, box_max;                             // bounding box of the spheres (surfaces included)
+  double specimen_volume = 0;                        // m^3 (the mesh's, or the bounding box's)
   double compactness = 0;                            // solid volume / specimen volume
   double volume() const;
 };

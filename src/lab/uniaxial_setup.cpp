@@ -1,12 +1,18 @@
 #include "lab/uniaxial_setup.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <numeric>
+
+#include "core/error.hpp"
 
 namespace cdem {
 
 UniaxialGeometry uniaxial_geometry(const Assembly& a, double platen_thickness) {
-  const Vec3 size = a.box_max - a.box_min;
-  return {size.x - 2 * platen_thickness, size.y * size.z};
+  const double length = a.box_max.x - a.box_min.x;
+  // Volume over length: the cross-section of a prism or a cylinder alike.
+  return {length - 2 * platen_thickness, a.specimen_volume / length};
 }
 
 SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
@@ -20,6 +26,13 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
 }
 
 Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirection direction) {
+  const double length = a.box_max.x - a.box_min.x;
+  const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
+  const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
+  if (!(2 * c.specimen.platen_thickness < length) || !has_low || !has_high)
+    throw InputError(fmt::format("{}: specimen.platen_thickness = {} m: each end of the {:.4g} m specimen needs a "
+                                 "layer of DEs and a specimen between them; expected 0 < 2 x thickness < {:.4g} m "
+                                 "with DEs in both layers", c.file, c.specimen.platen_thickness, length, length));
   const double rho = c.material.density / a.compactness;
   Particles p;
   for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);

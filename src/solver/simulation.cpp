@@ -197,9 +197,16 @@ void Simulation::measure_energy() {
   energy_.elastic = elastic_energy();
   energy_.kinetic = 0;
   const Particles& p = particles_;
+  const double half = 0.5 * dt_previous_;  // v(t) = v(t - dt/2) + dt/2 F(t)/m, the step that led to t
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 v = p.velocity[i] + (0.5 * dt_ / p.mass[i]) * p.force[i];
-    const Vec3 w = p.angular_velocity[i] + (0.5 * dt_ / p.inertia[i]) * p.torque[i];
+    Vec3 v = p.velocity[i] + (half / p.mass[i]) * p.force[i];
+    Vec3 w = p.angular_velocity[i] + (half / p.inertia[i]) * p.torque[i];
+    if (p.group[i] > 0) {  // prescribed components move at their imposed velocity
+      const VelocityGroup& g = groups_[p.group[i] - 1];
+      for (int k = 0; k < 3; ++k)
+        if (g.prescribe[k]) v[k] = ramp_ * g.velocity[k];
+      if (g.fix_rotation) w = {};
+    }
     energy_.kinetic += 0.5 * p.mass[i] * norm2(v) + 0.5 * p.inertia[i] * norm2(w);
   }
 }

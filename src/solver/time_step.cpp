@@ -12,10 +12,11 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
   for (int l = 0; l < n_lists; ++l) {
     const InteractionList& list = *lists[l];
     for (std::size_t k = 0; k < list.size(); ++k) {
-      if (list.history[k].state == InteractionState::none) continue;
       const std::uint32_t ia = list.a[k], ib = list.b[k];
       const Vec3 branch = p.position[ib] - p.position[ia];
       const double d = norm(branch);
+      // A candidate that touches becomes a contact at its next evaluation: count it already.
+      if (list.history[k].state == InteractionState::none && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
       const InteractionConstants& c = list.constants[k];

@@ -104,5 +104,34 @@ TEST(Assembly, RefusesBadPackings) {
   EXPECT_THROW(assemble(specimen, Material{}, impossible), InputError);
 }
 
+TEST(Assembly, RefusesCoincidentCentresNamingThem) {
+  SpherePacking twin = specimen;
+  twin.centre[5] = twin.centre[9];
+  try {
+    assemble(twin, Material{}, AssemblyOptions{});
+    FAIL() << "a duplicated sphere was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("5"), std::string::npos) << what;
+    EXPECT_NE(what.find("9"), std::string::npos) << what;
+    EXPECT_NE(what.find("same centre"), std::string::npos) << what;
+  }
+}
+
+// lambda >= 1 (MODEL.md 1.2): in a packing whose spheres overlap, every overlapping pair is linked
+// even when that exceeds the target coordination.
+TEST(Assembly, LambdaIsNeverBelowOne) {
+  const SpherePacking dense = testing::fcc_packing(3, 3, 3, 0.02, 0.0085, 0.0095, 0.02, 4);
+  AssemblyOptions o;
+  o.coordination = 4;
+  const Assembly a = assemble(dense, Material{}, o);
+  EXPECT_EQ(a.lambda, 1.0);
+  EXPECT_GT(a.coordination, 4.0);
+  for (std::uint32_t i = 0; i < a.spheres.size(); ++i)
+    for (std::uint32_t j = i + 1; j < a.spheres.size(); ++j)
+      if (norm(a.spheres.centre[j] - a.spheres.centre[i]) < a.spheres.radius[i] + a.spheres.radius[j])
+        ASSERT_TRUE(std::find(a.links.begin(), a.links.end(), std::array<std::uint32_t, 2>{i, j}) != a.links.end());
+}
+
 }  // namespace
 }  // namespace cdem

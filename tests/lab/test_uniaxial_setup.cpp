@@ -1,0 +1,43 @@
+// The uniaxial set-up: platens at opposite velocities along x, the cross-section from the volume,
+// and the refusal of platen layers that leave no specimen between them.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "lab/uniaxial_setup.hpp"
+#include "support/lattice_packing.hpp"
+
+namespace cdem {
+namespace {
+
+Assembly small_prism(double platen_thickness) {
+  AssemblyOptions o;
+  o.platen_thickness = platen_thickness;
+  return assemble(testing::fcc_packing(6, 2, 2, 0.02, 0.005, 0.0075, 0.05, 2), Material{}, o);
+}
+
+TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {
+  Case c;
+  c.specimen.platen_thickness = 0.015;
+  c.test.strain_rate = 0.1;
+  const Assembly a = small_prism(0.015);
+  const UniaxialGeometry g = uniaxial_geometry(a, 0.015);
+  Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression);
+  Simulation tens = make_uniaxial_simulation(a, c, LoadDirection::tension);
+  EXPECT_NEAR(comp.groups()[0].velocity.x, 0.5 * 0.1 * g.net_length, 1e-15);   // low-x platen, +x
+  EXPECT_NEAR(comp.groups()[1].velocity.x, -0.5 * 0.1 * g.net_length, 1e-15);  // high-x platen, -x
+  EXPECT_EQ(tens.groups()[0].velocity.x, -comp.groups()[0].velocity.x);
+  EXPECT_FALSE(comp.groups()[0].prescribe[1]);  // lateral motion free by default
+  EXPECT_NEAR(g.area * (a.box_max.x - a.box_min.x), a.specimen_volume, 1e-15);
+}
+
+TEST(LabUniaxial, RefusesPlatensThatLeaveNoSpecimen) {
+  Case c;
+  for (double thickness : {0.0, 0.07, 0.2}) {
+    c.specimen.platen_thickness = thickness;
+    const Assembly a = small_prism(thickness);
+    EXPECT_THROW(make_uniaxial_simulation(a, c, LoadDirection::compression), InputError) << thickness;
+  }
+}
+
+}  // namespace
+}  // namespace cdem
