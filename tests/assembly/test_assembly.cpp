@@ -128,9 +128,11 @@ TEST(Assembly, LambdaIsNeverBelowOne) {
   EXPECT_EQ(a.lambda, 1.0);
   EXPECT_GT(a.coordination, 4.0);
   for (std::uint32_t i = 0; i < a.spheres.size(); ++i)
-    for (std::uint32_t j = i + 1; j < a.spheres.size(); ++j)
-      if (norm(a.spheres.centre[j] - a.spheres.centre[i]) < a.spheres.radius[i] + a.spheres.radius[j])
+    for (std::uint32_t j = i + 1; j < a.spheres.size(); ++j) {
+      if (norm(a.spheres.centre[j] - a.spheres.centre[i]) < a.spheres.radius[i] + a.spheres.radius[j]) {
         ASSERT_TRUE(std::find(a.links.begin(), a.links.end(), std::array<std::uint32_t, 2>{i, j}) != a.links.end());
+      }
+    }
 }
 
 }  // namespace
