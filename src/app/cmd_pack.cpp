@@ -26,7 +26,7 @@ nlohmann::ordered_json packing_report(const SpecimenBuild& b) {
   j["radius_mean"] = r_sum / static_cast<double>(r.size());
   j["radius_max"] = r_max;
   j["compactness"] = a.compactness;
-  j["specimen_volume"] = b.specimen_volume;
+  j["specimen_volume"] = a.specimen_volume;
   j["lambda"] = a.lambda;
   j["coordination"] = a.coordination;
   j["coordination_interior"] = a.coordination_interior;

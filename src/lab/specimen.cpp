@@ -41,7 +41,6 @@ SpecimenBuild build_specimen(const Case& c) {
   t0 = Clock::now();
   b.assembly = assemble(packing, c.material, options);
   b.seconds.emplace_back("assembly", seconds_since(t0));
-  b.specimen_volume = options.specimen_volume > 0 ? options.specimen_volume : b.assembly.volume();
   return b;
 }
 

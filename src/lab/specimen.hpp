@@ -13,7 +13,6 @@ namespace cdem {
 
 struct SpecimenBuild {
   Assembly assembly;
-  double specimen_volume = 0;                           // m^3 (mesh volume, or the bounding box)
   std::vector<std::pair<std::string, double>> seconds;  // wall time of each stage, in order
   std::vector<PackingStage> packing_stages;             // generated packings only
 };

@@ -38,8 +38,8 @@ TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
   EXPECT_NEAR(a.coordination, 12, 0.05);
   EXPECT_GE(a.compactness, 0.58);  // of the faceted volume; 0.626 at 4 tets per diameter on 0.16 m
   // The faceted volume is below the round one: about 5 % at 3 tets per diameter.
-  EXPECT_LT(b.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12);
-  EXPECT_GT(b.specimen_volume, 0.9 * std::numbers::pi * 0.03 * 0.03 * 0.12);
+  EXPECT_LT(a.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12);
+  EXPECT_GT(a.specimen_volume, 0.9 * std::numbers::pi * 0.03 * 0.03 * 0.12);
 }
 
 TEST(LabSpecimen, HoledPlateLeavesItsOpeningEmpty) {
