@@ -123,9 +123,7 @@ inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, 
     return out;
   }
   h.max_opening = normal.max_opening;
-  h.state = normal.max_opening > tensile_peak_opening(tensile_force, c.normal_stiffness)
-                ? InteractionState::damaged
-                : InteractionState::intact;
+  h.state = normal.damaged ? InteractionState::damaged : InteractionState::intact;
   h.shear_force = shear_force;
   const Vec3 moment = s.mtl_enabled ? advance_rolling(k, g, c, s, h) : Vec3{};
   return pair_actions(g, normal.normal_force, shear_force, moment);
