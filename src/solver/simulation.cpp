@@ -217,14 +217,6 @@ std::size_t Simulation::active_contacts() const {
   return n;
 }
 
-double Simulation::kinetic_energy() const {
-  double e = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    e += 0.5 * particles_.mass[i] * norm2(particles_.velocity[i]) +
-         0.5 * particles_.inertia[i] * norm2(particles_.angular_velocity[i]);
-  return e;
-}
-
 double Simulation::elastic_energy() const {
   double e = 0;
   for (const InteractionList* list : {&links_, &candidates_})

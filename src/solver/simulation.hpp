@@ -76,7 +76,6 @@ class Simulation {
   void request_energy() { energy_requested_ = true; }
   const Energy& energy() const { return energy_; }
 
-  double kinetic_energy() const;   // translational + rotational, mid-step velocities
   double elastic_energy() const;   // recoverable energy held by all interactions, at x(t + dt)
   Vec3 group_force(std::uint8_t group) const;  // sum of interaction forces on a velocity group
   std::vector<double> particle_damage() const;  // broken / initial links of each particle

@@ -111,6 +111,14 @@ struct PairDriver {
 };
 
 // A cohesive link created at t = 0, stress-free at D_init = Ra + Rb + gap.
+// Distinct friction angles (Phi_i = 30, Phi_c = 20 degrees), so that a test can tell which one acts.
+inline Material distinct_friction_material() {
+  Material m;
+  m.friction_angle_cohesive = 30;
+  m.friction_angle_contact = 20;
+  return m;
+}
+
 inline PairDriver cohesive_pair(double ra, double rb, double gap = kGap, const Material& m = Material{}) {
   PairDriver p;
   p.radius_a = ra;

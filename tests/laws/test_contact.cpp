@@ -11,14 +11,7 @@
 namespace cdem::lawtest {
 namespace {
 
-Material contact_material() {
-  Material m;
-  m.friction_angle_cohesive = 30;
-  m.friction_angle_contact = 20;
-  return m;
-}
-
-PairDriver apart_pair(double gap) { return contact_pair(kRadius, 0.7 * kRadius, gap, contact_material()); }
+PairDriver apart_pair(double gap) { return contact_pair(kRadius, 0.7 * kRadius, gap, distinct_friction_material()); }
 
 double contact_radius_sum() { return 1.7 * kRadius; }
 

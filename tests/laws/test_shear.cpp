@@ -12,16 +12,9 @@
 namespace cdem::lawtest {
 namespace {
 
-Material shear_material() {
-  Material m;
-  m.friction_angle_cohesive = 30;
-  m.friction_angle_contact = 20;
-  return m;
-}
-
 // A C50 link held at opening delta0 (reached in 20 radial steps).
 PairDriver held_link(double delta0) {
-  PairDriver p = cohesive_pair(kRadius, kRadius, kGap, shear_material());
+  PairDriver p = cohesive_pair(kRadius, kRadius, kGap, distinct_friction_material());
   for (int k = 0; k < 20; ++k) p.step({delta0 / 20, 0, 0});
   return p;
 }
