@@ -50,8 +50,8 @@ Lanes lanes_of(F&& f) {
 
 // The records of a block, in an array of records of Stride doubles: lane i is the record at
 // base + index[i] * Stride (index[i] = i for kLanes consecutive records), its field c the double
-// c of the record. The records are read and written as their object representation: every
-// member touched must be a double at a fixed place (the callers check it with offsetof).
+// c of the record. The records are read as their object representation: every member read must
+// be a double at a fixed place (the callers check it with offsetof).
 template <std::size_t N>
 using Columns = std::array<Lanes, N>;
 inline constexpr std::uint32_t kConsecutive[kLanes] = {0, 1, 2, 3, 4, 5, 6, 7};
@@ -77,20 +77,9 @@ Columns<N> load_columns(const double* base, const std::uint32_t* index) {
   return out;
 }
 
-// Field c of the consecutive records i = columns[c] lane i, for the lanes whose bit is set. One
-// store a double: scatters, and transposes with masked stores of whole records, were no faster.
-template <std::size_t N, std::size_t Stride>
-void store_columns(double* base, const Columns<N>& columns, unsigned lanes) {
-  static_assert(N <= Stride);
-  for (int i = 0; i < kLanes; ++i)
-    if (lanes >> i & 1u)
-      for (std::size_t c = 0; c < N; ++c) {
-        const double v = columns[c][i];
-        std::memcpy(reinterpret_cast<char*>(base) + (i * Stride + c) * sizeof(double), &v, sizeof v);
-      }
-}
-
 inline Vec3Lanes vec3_of(const Columns<3>& c) { return {c[0], c[1], c[2]}; }
-inline Columns<3> columns_of(const Vec3Lanes& v) { return {v.x, v.y, v.z}; }
+// Lane i of v. The callers store the lanes one member at a time: scatters, and transposes in
+// registers with masked stores of whole records, were slower on this project's machines.
+inline Vec3 lane(const Vec3Lanes& v, int i) { return {v.x[i], v.y[i], v.z[i]}; }
 
 }  // namespace cdem

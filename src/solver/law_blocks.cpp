@@ -44,7 +44,7 @@ void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p
 
 namespace {
 
-// What the lanes read and write of a record, as consecutive doubles at fixed places.
+// What the lanes read of a record, as consecutive doubles at fixed places.
 // History: shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening.
 constexpr std::size_t kHistoryDoubles = 13;
 constexpr std::size_t kHistoryStride = sizeof(InteractionHistory) / sizeof(double);
@@ -60,9 +60,6 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
 Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  // lane i: v[index[i]]
   return vec3_of(load_columns<3, 3>(&v[0].x, index));
-}
-void store_vec3(std::vector<Vec3>& v, std::size_t k0, const Vec3Lanes& value, unsigned lanes) {
-  store_columns<3, 3>(&v[k0].x, columns_of(value), lanes);
 }
 
 }  // namespace
@@ -105,18 +102,19 @@ void store_vec3(std::vector<Vec3>& v, std::size_t k0, const Vec3Lanes& value, un
   const LaneMask fails = trial.normal.broken || trial.shear_failure;
   for (int i = 0; i < kLanes; ++i)
     if (fails[i]) scalar |= 1u << i;
-  const unsigned stored = all & ~scalar;
-  const Columns<kHistoryDoubles> next{trial.shear_force.x,      trial.shear_force.y,      trial.shear_force.z,
-                                      g.normal.x,               g.normal.y,               g.normal.z,
-                                      rolling_angle.x,          rolling_angle.y,          rolling_angle.z,
-                                      plastic_rolling_angle.x,  plastic_rolling_angle.y,  plastic_rolling_angle.z,
-                                      trial.normal.max_opening};
-  store_columns<kHistoryDoubles, kHistoryStride>(&h[0].shear_force.x, next, stored);
-  for (int i = 0; i < kLanes; ++i)
-    if (stored >> i & 1u) h[i].state = trial.normal.damaged[i] ? InteractionState::damaged : InteractionState::intact;
-  store_vec3(list.force_b, k0, out.force_b, stored);
-  store_vec3(list.torque_a, k0, out.torque_a, stored);
-  store_vec3(list.torque_b, k0, out.torque_b, stored);
+  for (int i = 0; i < kLanes; ++i) {
+    if (scalar >> i & 1u) continue;
+    InteractionHistory& hi = h[i];
+    hi.shear_force = lane(trial.shear_force, i);
+    hi.normal = lane(g.normal, i);
+    hi.rolling_angle = lane(rolling_angle, i);
+    hi.plastic_rolling_angle = lane(plastic_rolling_angle, i);
+    hi.max_opening = trial.normal.max_opening[i];
+    hi.state = trial.normal.damaged[i] ? InteractionState::damaged : InteractionState::intact;
+    list.force_b[k0 + i] = lane(out.force_b, i);
+    list.torque_a[k0 + i] = lane(out.torque_a, i);
+    list.torque_b[k0 + i] = lane(out.torque_b, i);
+  }
   return scalar;
 }
 
