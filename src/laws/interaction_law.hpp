@@ -1,5 +1,7 @@
 // One evaluation of an interaction (cohesive link, broken link or contact) over one time step:
-// the pure function that both the solver and `cdem law` call. MODEL.md sections 1.1-1.7.
+// the pure function that both the solver and `cdem law` call. MODEL.md sections 1.1-1.7. The
+// pieces of a cohesive link that holds are templates on the number type, which the solver also
+// instantiates for eight links at once (solver/law_blocks.cpp); the rest is for one interaction.
 #pragma once
 #include "laws/cohesive_normal.hpp"
 #include "laws/interaction.hpp"
