@@ -181,15 +181,15 @@ void Simulation::gather() {
     for (int l = 0; l < 2; ++l) {
       const InteractionList& list = *lists[l];
       const Adjacency& adj = *adjs[l];
+      // The side is data, not a branch: a particle's sides follow no pattern, and a mispredicted
+      // branch per entry cost more than the sums (gather 0.61 -> 0.52 s in the bench). f + (-1) x
+      // is bitwise f - x.
+      const Vec3* const torque_of_side[2] = {list.torque_a.data(), list.torque_b.data()};
+      constexpr double sign_of_side[2] = {-1.0, 1.0};
       for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-        const std::uint32_t entry = adj.entry[e], k = entry >> 1;
-        if (entry & 1u) {
-          f += list.force_b[k];
-          t += list.torque_b[k];
-        } else {
-          f -= list.force_b[k];
-          t += list.torque_a[k];
-        }
+        const std::uint32_t entry = adj.entry[e], k = entry >> 1, side = entry & 1u;
+        f += sign_of_side[side] * list.force_b[k];
+        t += torque_of_side[side][k];
       }
     }
     particles_.force[i] = f;
