@@ -6,6 +6,7 @@ specimen:
   shape: box
   size: [0.20, 0.10, 0.10]
   element_size: 0.05
+  box_mesh: unstructured       # 2 cells across the width would leave only 1 150 DEs; this mesh gives 2 080
   radius_ratio: 3
   platen_thickness: 0.0125
   coordination: 12

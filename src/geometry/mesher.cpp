@@ -1,6 +1,7 @@
 #include "geometry/mesher.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <clocale>
 #include <cmath>
@@ -228,6 +229,36 @@ TetMesh mesh_model(double h, const std::string& source, bool user_input) {
   });
 }
 
+// The box as a grid of round(L_i / h) cells along each axis, each cell cut into six tetrahedra
+// (Gmsh transfinite volume): "4 tetrahedra per side" as the paper's Figure 2 shows its reference
+// mesh. Its packing scales with the cell count, where the unstructured mesh's coarse surface
+// edges make the coarse meshes relatively finer (docs/performance.md "Packing").
+TetMesh mesh_box_structured(const std::array<double, 3>& size, double h, const std::string& source) {
+  return gmsh_call(source, false, "meshing the box's grid", [&] {
+    set_mesh_options();
+    gmsh::model::mesh::clear();
+    gmsh::vectorpair curves;
+    gmsh::model::getEntities(curves, 1);
+    for (const auto& [dim, tag] : curves) {
+      double lo[3], hi[3];
+      gmsh::model::getBoundingBox(dim, tag, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+      int axis = 0;  // an edge of the box runs along one axis
+      for (int i = 1; i < 3; ++i)
+        if (hi[i] - lo[i] > hi[axis] - lo[axis]) axis = i;
+      const long cells = std::max(1L, std::lround(size[axis] / h));
+      gmsh::model::mesh::setTransfiniteCurve(tag, static_cast<int>(cells + 1));
+    }
+    gmsh::vectorpair surfaces, volumes;
+    gmsh::model::getEntities(surfaces, 2);
+    for (const auto& [dim, tag] : surfaces) gmsh::model::mesh::setTransfiniteSurface(tag);
+    gmsh::model::getEntities(volumes, 3);
+    for (const auto& [dim, tag] : volumes) gmsh::model::mesh::setTransfiniteVolume(tag);
+    gmsh::model::mesh::generate(3);
+    refuse_other_volume_elements(source);
+    return extract_tets(source);
+  });
+}
+
 std::string box_source(const SpecimenConfig& s) {
   return fmt::format("specimen (box {} x {} x {} m)", s.size[0], s.size[1], s.size[2]);
 }
@@ -243,7 +274,7 @@ TetMesh mesh_box(const SpecimenConfig& s) {
     gmsh::model::occ::addBox(0, 0, 0, s.size[0], s.size[1], s.size[2]);
     gmsh::model::occ::synchronize();
   });
-  TetMesh mesh = mesh_model(h, source, false);
+  TetMesh mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
   check_tet_mesh(mesh, source);
   return mesh;
 }

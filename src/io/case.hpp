@@ -20,6 +20,7 @@ struct SpecimenConfig {
   std::string file;                             // mesh or packing file, resolved against the case folder
   double tets_per_width = 4;                    // mesh density across the smallest width
   std::optional<double> element_size;           // m; overrides tets_per_width when given
+  std::string box_mesh = "structured";          // box: structured (a grid of cells of six tets) | unstructured
   double radius_ratio = 3;                      // rmax / rmin
   double target_compactness = 0;                // densification stops at this DE volume / specimen volume (0: none)
   double platen_thickness = 0.025;              // m, DEs within this distance of each x end

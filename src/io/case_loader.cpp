@@ -33,6 +33,8 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   }
   m.get("tets_per_width", s.tets_per_width, Range::ge(1));
   m.get("element_size", s.element_size, Range::gt(0));
+  if (m.get("box_mesh", s.box_mesh, {"structured", "unstructured"}) && s.shape != "box")
+    m.fail("box_mesh", fmt::format("applies to shape box only (this specimen's shape is {}): remove the key", s.shape));
   m.get("radius_ratio", s.radius_ratio, Range::ge(1));
   m.get("target_compactness", s.target_compactness, Range::in("[)", 0, 1));
   m.get("platen_thickness", s.platen_thickness, Range::ge(0));

@@ -79,15 +79,23 @@ TEST(CliPack, ParaViewFileReadsBackWithVtk) {
   EXPECT_EQ(max_group, 2.0);  // both platens present
 }
 
+// The seed draws the radii of the edge spheres that exceed rmax (MODEL.md 3 step 4), which the
+// unstructured mesh's long edges have; the structured grid's edges have none, so there the seed
+// leaves the packing as it is.
 TEST(CliPack, SameSeedSameBytesOtherSeedOtherPacking) {
   TempDir dir;
   dir.write("case.yaml", small_box);
-  ASSERT_EQ(pack(dir, "a").status, 0);
-  ASSERT_EQ(pack(dir, "b").status, 0);
-  ASSERT_EQ(pack(dir, "c", "--set specimen.seed=7").status, 0);
-  const std::string a = read_text(dir.path() / "a/packing.csv");
-  EXPECT_EQ(a, read_text(dir.path() / "b/packing.csv"));
-  EXPECT_NE(a, read_text(dir.path() / "c/packing.csv"));
+  for (const std::string mesh : {"structured", "unstructured"}) {
+    const std::string set = " --set specimen.box_mesh=" + mesh;
+    ASSERT_EQ(pack(dir, "a", set).status, 0);
+    ASSERT_EQ(pack(dir, "b", set).status, 0);
+    ASSERT_EQ(pack(dir, "c", "--set specimen.seed=7" + set).status, 0);
+    const std::string a = read_text(dir.path() / "a/packing.csv");
+    EXPECT_EQ(a, read_text(dir.path() / "b/packing.csv")) << mesh;
+    if (mesh == "unstructured") {
+      EXPECT_NE(a, read_text(dir.path() / "c/packing.csv"));
+    }
+  }
 }
 
 TEST(CliPack, RefusesAMissingGeometryFile) {

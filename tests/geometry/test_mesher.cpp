@@ -78,6 +78,35 @@ TEST(Mesher, ReferenceBox) {
   RecordProperty("tets", static_cast<int>(m.tets.size()));
 }
 
+// The structured box (the default): round(L_i / h) cells along each axis, six tets a cell, every
+// node on the grid. The paper's reference: 9 x 4 x 4 cells of 0.05 m.
+TEST(Mesher, StructuredBoxIsAGridOfSixTetCells) {
+  const TetMesh m = mesh_specimen(box());
+  expect_valid(m);
+  EXPECT_EQ(m.tets.size(), 6u * 9 * 4 * 4);
+  EXPECT_EQ(m.nodes.size(), 10u * 5 * 5);
+  for (const Vec3& p : m.nodes)
+    for (int i = 0; i < 3; ++i) ASSERT_NEAR(p[i] / 0.05, std::round(p[i] / 0.05), 1e-9) << p[i];
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    ASSERT_NEAR(tet_volume(m, t), 0.05 * 0.05 * 0.05 / 6, 1e-12 * 0.018) << "tet " << t;
+  SpecimenConfig s = box();
+  s.tets_per_width = 7;  // h = 0.2 / 7: 0.45 / h = 15.75 -> 16 cells along x
+  EXPECT_EQ(mesh_specimen(s).tets.size(), 6u * 16 * 7 * 7);
+}
+
+TEST(Mesher, UnstructuredBoxOnRequest) {
+  SpecimenConfig s = box();
+  s.box_mesh = "unstructured";
+  const TetMesh m = mesh_specimen(s);
+  expect_valid(m);
+  EXPECT_NEAR(total_volume(m), 0.018, 1e-9 * 0.018);
+  EXPECT_NE(m.tets.size(), 6u * 9 * 4 * 4);
+  std::size_t off_grid = 0;
+  for (const Vec3& p : m.nodes)
+    for (int i = 0; i < 3; ++i) off_grid += std::abs(p[i] / 0.05 - std::round(p[i] / 0.05)) > 1e-6;
+  EXPECT_GT(off_grid, m.nodes.size() / 4);
+}
+
 TEST(Mesher, ElementSizeGivesAFinerMesh) {
   SpecimenConfig s = box();
   s.element_size = 0.03;

@@ -3,12 +3,11 @@
 // width about 8 600 DEs (paper: 8 630), mean radius 0.55-0.65 cm, rmax / rmin = 3, compactness
 // >= 0.60 (paper: 0.601); at 7, about 48 000 DEs (paper: 48 243), compactness >= 0.61 (0.611).
 //
-// No one setting meets both (docs/performance.md "Packing"): densified to completion (the
-// default), 4 tets per width gives 11 419 DEs at 0.641 and 7 gives 47 804 at 0.648; stopped at
-// compactness 0.60 (specimen.target_compactness), 4 gives 8 838 at 0.600 and 7 gives 35 509.
-// The fast test checks the first with the target, the disabled one the second without it:
-//   ./cdem_tests --gtest_also_run_disabled_tests --gtest_filter='JerierReference.*'
-// Both print the count, mean radius, compactness and seconds after each stage.
+// Both are checked with the examples' setting: the structured mesh (the default for a box, as the
+// paper's Figure 2) stopped at compactness 0.615 (specimen.target_compactness), which gives 8 952
+// DEs at 4 tets per width and 44 422 at 7 (docs/performance.md "Packing"). The 7 tets per width
+// test takes about a second. Both print the count, mean radius, compactness and seconds after each
+// stage: ./cdem_tests --gtest_filter='JerierReference.*'
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -43,24 +42,24 @@ Reference pack_reference_box(double tets_per_width, double target_compactness) {
   return r;
 }
 
-TEST(JerierReference, FourTetsPerWidthAtCompactness060) {
-  const Reference r = pack_reference_box(4, 0.60);
+TEST(JerierReference, FourTetsPerWidth) {
+  const Reference r = pack_reference_box(4, 0.615);
   const PackingStats& s = r.stats;
-  EXPECT_NEAR(static_cast<double>(r.packing.size()), 8630, 0.10 * 8630);  // 8 838 measured
-  EXPECT_GE(s.rmean, 0.0055);                                             // 0.601 cm
+  EXPECT_NEAR(static_cast<double>(r.packing.size()), 8630, 0.10 * 8630);  // 8 952 measured
+  EXPECT_GE(s.rmean, 0.0055);                                             // 0.595 cm
   EXPECT_LE(s.rmean, 0.0065);
   EXPECT_NEAR(s.radius_max / s.radius_min, 3.0, 0.03);
   EXPECT_GE(s.compactness, 0.60);
   EXPECT_LT(s.seconds, 10.0);  // 0.2 s
 }
 
-TEST(JerierReference, DISABLED_SevenTetsPerWidthDensifiedToCompletion) {
-  const Reference r = pack_reference_box(7, 0);
+TEST(JerierReference, SevenTetsPerWidth) {
+  const Reference r = pack_reference_box(7, 0.615);
   const PackingStats& s = r.stats;
-  EXPECT_NEAR(static_cast<double>(r.packing.size()), 48000, 0.10 * 48000);  // 47 804 measured
+  EXPECT_NEAR(static_cast<double>(r.packing.size()), 48000, 0.10 * 48000);  // 44 422 measured
   EXPECT_NEAR(s.radius_max / s.radius_min, 3.0, 0.03);
-  EXPECT_GE(s.compactness, 0.61);  // 0.648
-  EXPECT_LT(s.seconds, 60.0);      // 9 s
+  EXPECT_GE(s.compactness, 0.61);  // 0.615
+  EXPECT_LT(s.seconds, 60.0);      // 1 s
 }
 
 }  // namespace
