@@ -10,14 +10,15 @@
 //               .msh          an existing tetrahedral mesh, taken as it is (no re-meshing).
 //
 // Element size: h = smallest width / tets_per_width (box: min(Ly, Lz); cylinder: diameter; user
-// geometry: the smallest extent of its bounding box), or element_size when given; the mesh's
-// mean edge length is aimed at h within 3 %. Gmsh's mean edge runs 12-30 % longer than the size
-// it is given (more on finer meshes), so the volume is meshed with a uniform size (Mesh.MeshSizeMin
-// = Max, which overrides any sizes a .geo sets) of 0.85 h, then remeshed with a corrected size,
-// at most twice, until the mean edge is within 3 % of h (the closest mesh is kept). The paper's
-// reference, 4 tets across the 0.20 m width of a 0.45 x 0.20 x 0.20 m box, thus has a mean edge
-// of 0.05 m. Curved boundaries are faceted at that size (a cylinder at 4 tets per diameter has
-// about 2 % less volume than the round one). A size that would make over 2e7 tets is refused.
+// geometry: the smallest extent of its bounding box), or element_size when given.
+//   box, box_mesh structured (the default): round(L_i / h) cells along each axis (at least one),
+//     each cut into six tetrahedra (Gmsh transfinite volume): the paper's "4 tetrahedra per side"
+//     (its Fig. 2) is 4 cells across the 0.20 m width of its 0.45 x 0.20 x 0.20 m box, 9 x 4 x 4.
+//   otherwise (box_mesh unstructured, cylinder, .geo, .step): Gmsh's Delaunay mesh with the uniform
+//     element size h (Mesh.MeshSizeMin = Max, which overrides any sizes a .geo sets); its mean edge
+//     runs 12-30 % longer than h. Curved boundaries are faceted at that size (a cylinder at 4 tets
+//     per diameter has about 2 % less volume than the round one).
+// A size that would make over 2e7 tets is refused.
 //
 // Meshing is deterministic: one thread, fixed seeds, no configuration files read; the same
 // input gives the same nodes and tets, bit for bit, on the same build.
