@@ -16,7 +16,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 1;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 2;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 
@@ -53,12 +53,6 @@ void fields(Ar& ar, T& p) {
   ar(position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, mass, inertia, group);
 }
 
-template <class Ar, Is<InteractionConstants> T>
-void fields(Ar& ar, T& c) {
-  auto& [normal_stiffness, shear_stiffness, rolling_stiffness, plastic_moment, interaction_area, initial_distance] = c;
-  ar(normal_stiffness, shear_stiffness, rolling_stiffness, plastic_moment, interaction_area, initial_distance);
-}
-
 template <class Ar, Is<InteractionHistory> T>
 void fields(Ar& ar, T& h) {
   auto& [shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening, state, failure] = h;
@@ -67,8 +61,8 @@ void fields(Ar& ar, T& h) {
 
 template <class Ar, Is<InteractionList> T>
 void fields(Ar& ar, T& list) {
-  auto& [a, b, constants, history, force_b, torque_a, torque_b] = list;
-  ar(a, b, constants, history, force_b, torque_a, torque_b);
+  auto& [a, b, constant_blocks, history, force_b, torque_a, torque_b] = list;
+  ar(a, b, constant_blocks, history, force_b, torque_a, torque_b);
 }
 
 template <class Ar, Is<VelocityGroup> T>

@@ -1,11 +1,26 @@
 #include "solver/interaction_list.hpp"
 
 namespace cdem {
+namespace {
+
+// Where field 0 of interaction k's constants lies in constant_blocks (field f: kBlockLinks * f on).
+std::size_t constant_slot(std::size_t k) {
+  return k / kBlockLinks * kConstantCount * kBlockLinks + k % kBlockLinks;
+}
+
+}  // namespace
+
+InteractionConstants InteractionList::constants(std::size_t k) const {
+  const std::size_t slot = constant_slot(k);
+  InteractionConstants c;
+  for (std::size_t f = 0; f < kConstantCount; ++f) c.*kConstantFields[f] = constant_blocks[slot + f * kBlockLinks];
+  return c;
+}
 
 void InteractionList::clear() {
   a.clear();
   b.clear();
-  constants.clear();
+  constant_blocks.clear();
   history.clear();
   force_b.clear();
   torque_a.clear();
@@ -16,7 +31,9 @@ void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionC
                           const InteractionHistory& h) {
   a.push_back(ia);
   b.push_back(ib);
-  constants.push_back(c);
+  constant_blocks.resize(constant_block_doubles(a.size()), 0.0);  // a new block, when one begins
+  const std::size_t slot = constant_slot(a.size() - 1);
+  for (std::size_t f = 0; f < kConstantCount; ++f) constant_blocks[slot + f * kBlockLinks] = c.*kConstantFields[f];
   history.push_back(h);
   force_b.push_back({});
   torque_a.push_back({});

@@ -3,6 +3,7 @@
 // the particles then gather their slots in a fixed order (Adjacency), which makes the sums
 // bitwise independent of the number of threads.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -10,16 +11,37 @@
 
 namespace cdem {
 
+// The law phase takes the interactions in fixed blocks of this many (solver/law_blocks.hpp).
+inline constexpr std::size_t kBlockLinks = 8;
+// The members of InteractionConstants, in their order: the fields of a constant block.
+inline constexpr double InteractionConstants::* kConstantFields[] = {
+    &InteractionConstants::normal_stiffness, &InteractionConstants::shear_stiffness,
+    &InteractionConstants::rolling_stiffness, &InteractionConstants::plastic_moment,
+    &InteractionConstants::interaction_area, &InteractionConstants::initial_distance};
+inline constexpr std::size_t kConstantCount = std::size(kConstantFields);
+static_assert(sizeof(InteractionConstants) == kConstantCount * sizeof(double), "a member is missing above");
+
 struct InteractionList {
   std::vector<std::uint32_t> a, b;
-  std::vector<InteractionConstants> constants;
+  // The constants, which never change once an interaction is added, blocked for the law lanes:
+  // field f of interaction k is constant_blocks[(k / kBlockLinks * kConstantCount + f) *
+  // kBlockLinks + k % kBlockLinks], so that a field of a block is kBlockLinks consecutive doubles
+  // (one vector load, not a gather). The last block is padded with zeros. One interaction's:
+  // constants(k).
+  std::vector<double> constant_blocks;
   std::vector<InteractionHistory> history;
   std::vector<Vec3> force_b, torque_a, torque_b;  // actions of the last evaluation
 
   std::size_t size() const { return a.size(); }
+  InteractionConstants constants(std::size_t k) const;
   void clear();
   void add(std::uint32_t ia, std::uint32_t ib, const InteractionConstants& c, const InteractionHistory& h);
 };
+
+// The length of InteractionList::constant_blocks for m interactions.
+constexpr std::size_t constant_block_doubles(std::size_t m) {
+  return (m + kBlockLinks - 1) / kBlockLinks * kConstantCount * kBlockLinks;
+}
 
 // For each particle, the interactions it takes part in, in increasing interaction order.
 // entry = 2 k + side, side 0: the particle is a of interaction k, 1: it is b.

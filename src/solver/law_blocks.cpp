@@ -23,7 +23,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   const PairKinematics kin{p.position[ia], p.position[ib], p.radius[ia], p.radius[ib], p.velocity[ia],
                            p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
   const bool was_apart = h.state == InteractionState::none;
-  const PairActions act = evaluate_interaction(kin, list.constants[k], s, h);
+  const PairActions act = evaluate_interaction(kin, list.constants(k), s, h);
   list.force_b[k] = act.force_b;
   list.torque_a[k] = act.torque_a;
   list.torque_b[k] = act.torque_b;
@@ -54,8 +54,7 @@ static_assert(offsetof(InteractionHistory, shear_force) == 0 &&
               offsetof(InteractionHistory, rolling_angle) == 6 * sizeof(double) &&
               offsetof(InteractionHistory, plastic_rolling_angle) == 9 * sizeof(double) &&
               offsetof(InteractionHistory, max_opening) == 12 * sizeof(double));
-constexpr std::size_t kConstantDoubles = 6;  // InteractionConstants, in the order of its members
-static_assert(sizeof(InteractionConstants) == kConstantDoubles * sizeof(double));
+static_assert(kBlockLinks == kLanes, "a block of the list is one pack of lanes");
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
 Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  // lane i: v[index[i]]
@@ -86,9 +85,11 @@ Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  /
                                     load_vec3(p.angular_velocity, a),
                                     load_vec3(p.angular_velocity, b),
                                     dt};
-  const Columns<kConstantDoubles> cc =
-      load_columns<kConstantDoubles, kConstantDoubles>(&list.constants[k0].normal_stiffness, kConsecutive);
-  const InteractionConstantsOf<Lanes> con{cc[0], cc[1], cc[2], cc[3], cc[4], cc[5]};
+  // Field f of the block's constants: kLanes consecutive doubles (InteractionList::constant_blocks).
+  const double* const cb = &list.constant_blocks[k0 * kConstantCount];
+  const auto field = [cb](std::size_t f) { return Lanes(cb + f * kLanes, stdx::element_aligned); };
+  const InteractionConstantsOf<Lanes> con{field(0), field(1), field(2), field(3), field(4), field(5)};
+  static_assert(kConstantCount == 6);
   const Columns<kHistoryDoubles> hc = load_columns<kHistoryDoubles, kHistoryStride>(&h[0].shear_force.x, kConsecutive);
   Vec3Lanes rolling_angle{hc[6], hc[7], hc[8]};
   Vec3Lanes plastic_rolling_angle{hc[9], hc[10], hc[11]};

@@ -43,9 +43,10 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     if (g > s.groups.size()) return fmt::format("particle group {} has no velocity group", g);
   for (const InteractionList* list : {&s.links, &s.candidates}) {
     const std::size_t m = list->size();
-    for (std::size_t len : {list->b.size(), list->constants.size(), list->history.size(), list->force_b.size(),
-                            list->torque_a.size(), list->torque_b.size()})
+    for (std::size_t len : {list->b.size(), list->history.size(), list->force_b.size(), list->torque_a.size(),
+                            list->torque_b.size()})
       if (len != m) return "its interaction arrays differ in length";
+    if (list->constant_blocks.size() != constant_block_doubles(m)) return "its interaction constants do not fit its list";
     for (std::size_t k = 0; k < m; ++k)
       if (list->a[k] >= n || list->b[k] >= n) return fmt::format("interaction {} names a particle beyond {}", k, n);
   }
@@ -144,7 +145,7 @@ void Simulation::rebuild_candidates() {
       ++old;
     const bool kept = old < candidates_.size() && candidates_.a[old] == p.a && candidates_.b[old] == p.b;
     const double ra = particles_.radius[p.a], rb = particles_.radius[p.b];
-    next.add(p.a, p.b, kept ? candidates_.constants[old] : interaction_constants(ra, rb, ra + rb, material_),
+    next.add(p.a, p.b, kept ? candidates_.constants(old) : interaction_constants(ra, rb, ra + rb, material_),
              kept ? candidates_.history[old] : InteractionHistory{});
   }
   candidates_ = std::move(next);
@@ -265,7 +266,7 @@ double Simulation::elastic_energy() const {
   for (const InteractionList* list : {&links_, &candidates_})
     for (std::size_t k = 0; k < list->size(); ++k) {
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e += interaction_elastic_energy(d, list->constants[k], settings_, list->history[k]);
+      e += interaction_elastic_energy(d, list->constants(k), settings_, list->history[k]);
     }
   return e;
 }

@@ -19,7 +19,7 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
       if (list.history[k].state == InteractionState::none && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
-      const InteractionConstants& c = list.constants[k];
+      const InteractionConstants c = list.constants(k);
       const double kr = include_rolling ? c.rolling_stiffness : 0.0;
       for (int ax = 0; ax < 3; ++ax) {
         const double n2 = nrm[ax] * nrm[ax];

@@ -119,7 +119,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(lanes.list.force_b[k], scalar.list.force_b[k], "force" + at));
       EXPECT_TRUE(same(lanes.list.torque_a[k], scalar.list.torque_a[k], "torque on a" + at));
       EXPECT_TRUE(same(lanes.list.torque_b[k], scalar.list.torque_b[k], "torque on b" + at));
-      const InteractionConstants& con = start.list.constants[k];  // |Mr| = Mplas after a yield
+      const InteractionConstants con = start.list.constants(k);  // |Mr| = Mplas after a yield
       const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
@@ -143,7 +143,7 @@ TEST(LawBlocks, HoldingLinksStayInTheLanes) {
     h = InteractionHistory{};
     h.state = InteractionState::intact;
     const Vec3 xa = links.particles.position[2 * k], xb = links.particles.position[2 * k + 1];
-    links.particles.position[2 * k + 1] = xa + links.list.constants[k].initial_distance * ((xb - xa) / norm(xb - xa));
+    links.particles.position[2 * k + 1] = xa + links.list.constants(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
   for (std::size_t j = 0; j < law_blocks(links.list.size()); ++j)

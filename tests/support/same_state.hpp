@@ -18,18 +18,6 @@ bool same_bits(const std::vector<T>& x, const std::vector<T>& y) {
   return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(T)) == 0);
 }
 
-inline bool same_constants(const std::vector<InteractionConstants>& x, const std::vector<InteractionConstants>& y) {
-  bool same = x.size() == y.size();
-  for (std::size_t k = 0; same && k < x.size(); ++k)
-    same = same_bits(x[k].normal_stiffness, y[k].normal_stiffness) &&
-           same_bits(x[k].shear_stiffness, y[k].shear_stiffness) &&
-           same_bits(x[k].rolling_stiffness, y[k].rolling_stiffness) &&
-           same_bits(x[k].plastic_moment, y[k].plastic_moment) &&
-           same_bits(x[k].interaction_area, y[k].interaction_area) &&
-           same_bits(x[k].initial_distance, y[k].initial_distance);
-  return same;
-}
-
 inline bool same_histories(const std::vector<InteractionHistory>& x, const std::vector<InteractionHistory>& y) {
   bool same = x.size() == y.size();
   for (std::size_t k = 0; same && k < x.size(); ++k)
@@ -72,7 +60,7 @@ inline std::string state_difference(const SimulationSnapshot& x, const Simulatio
   auto check_list = [&check](const std::string& n, const InteractionList& l, const InteractionList& m) {
     check(n + ".a", same_bits(l.a, m.a));
     check(n + ".b", same_bits(l.b, m.b));
-    check(n + ".constants", same_constants(l.constants, m.constants));
+    check(n + ".constants", same_bits(l.constant_blocks, m.constant_blocks));
     check(n + ".history", same_histories(l.history, m.history));
     check(n + ".force_b", same_bits(l.force_b, m.force_b));
     check(n + ".torque_a", same_bits(l.torque_a, m.torque_a));
