@@ -59,6 +59,12 @@ void fields(Ar& ar, T& h) {
   ar(shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening, state, failure);
 }
 
+template <class Ar, Is<Vec3Blocks> T>
+void fields(Ar& ar, T& v) {
+  auto& [data] = v;
+  ar(data);
+}
+
 template <class Ar, Is<InteractionList> T>
 void fields(Ar& ar, T& list) {
   auto& [a, b, constant_blocks, history, force_b, torque_a, torque_b] = list;

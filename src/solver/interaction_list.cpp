@@ -22,9 +22,9 @@ void InteractionList::clear() {
   b.clear();
   constant_blocks.clear();
   history.clear();
-  force_b.clear();
-  torque_a.clear();
-  torque_b.clear();
+  force_b.data.clear();
+  torque_a.data.clear();
+  torque_b.data.clear();
 }
 
 void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionConstants& c,
@@ -35,9 +35,7 @@ void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionC
   const std::size_t slot = constant_slot(a.size() - 1);
   for (std::size_t f = 0; f < kConstantCount; ++f) constant_blocks[slot + f * kBlockLinks] = c.*kConstantFields[f];
   history.push_back(h);
-  force_b.push_back({});
-  torque_a.push_back({});
-  torque_b.push_back({});
+  for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
 }
 
 void Adjacency::build(std::size_t n_particles, const InteractionList& list) {

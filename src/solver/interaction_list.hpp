@@ -21,6 +21,28 @@ inline constexpr double InteractionConstants::* kConstantFields[] = {
 inline constexpr std::size_t kConstantCount = std::size(kConstantFields);
 static_assert(sizeof(InteractionConstants) == kConstantCount * sizeof(double), "a member is missing above");
 
+// One Vec3 per interaction, blocked like the constants (below): interaction k's x at
+// data[slot(k)], its y kBlockLinks further, its z 2 kBlockLinks further, so that the law lanes
+// store a component of a block with one vector store. The last block is padded with zeros.
+struct Vec3Blocks {
+  std::vector<double> data;
+
+  static constexpr std::size_t slot(std::size_t k) { return k / kBlockLinks * 3 * kBlockLinks + k % kBlockLinks; }
+  static Vec3 at(const double* data, std::size_t k) {
+    const double* const x = data + slot(k);
+    return {x[0], x[kBlockLinks], x[2 * kBlockLinks]};
+  }
+  Vec3 operator[](std::size_t k) const { return at(data.data(), k); }
+  void set(std::size_t k, const Vec3& v) {
+    double* const x = data.data() + slot(k);
+    x[0] = v.x;
+    x[kBlockLinks] = v.y;
+    x[2 * kBlockLinks] = v.z;
+  }
+  void resize(std::size_t m) { data.resize((m + kBlockLinks - 1) / kBlockLinks * 3 * kBlockLinks, 0.0); }
+  std::size_t blocks() const { return data.size() / (3 * kBlockLinks); }
+};
+
 struct InteractionList {
   std::vector<std::uint32_t> a, b;
   // The constants, which never change once an interaction is added, blocked for the law lanes:
@@ -30,7 +52,7 @@ struct InteractionList {
   // constants(k).
   std::vector<double> constant_blocks;
   std::vector<InteractionHistory> history;
-  std::vector<Vec3> force_b, torque_a, torque_b;  // actions of the last evaluation
+  Vec3Blocks force_b, torque_a, torque_b;  // actions of the last evaluation
 
   std::size_t size() const { return a.size(); }
   InteractionConstants constants(std::size_t k) const;

@@ -16,7 +16,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   if (h.state == InteractionState::none) {  // an apart candidate: skip the law unless touching
     const double reach = p.radius[ia] + p.radius[ib];
     if (norm2(p.position[ib] - p.position[ia]) > reach * reach) {
-      list.force_b[k] = list.torque_a[k] = list.torque_b[k] = Vec3{};
+      for (Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) v->set(k, Vec3{});
       return;
     }
   }
@@ -24,9 +24,9 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
                            p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
   const bool was_apart = h.state == InteractionState::none;
   const PairActions act = evaluate_interaction(kin, list.constants(k), s, h);
-  list.force_b[k] = act.force_b;
-  list.torque_a[k] = act.torque_a;
-  list.torque_b[k] = act.torque_b;
+  list.force_b.set(k, act.force_b);
+  list.torque_a.set(k, act.torque_a);
+  list.torque_b.set(k, act.torque_b);
   if (act.broke_now) (h.failure == FailureMode::tensile ? events.tensile : events.shear) += 1;
   if (was_apart && h.state == InteractionState::contact) ++events.created;
 }
@@ -59,6 +59,15 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
 Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  // lane i: v[index[i]]
   return vec3_of(load_columns<3, 3>(&v[0].x, index));
+}
+
+// Lanes `keep` of x into the block of a Vec3Blocks that begins at interaction k0: three masked
+// vector stores, one a component.
+void store_vec3(Vec3Blocks& v, std::size_t k0, const Vec3Lanes& x, const LaneMask& keep) {
+  double* const d = v.data.data() + Vec3Blocks::slot(k0);
+  stdx::where(keep, x.x).copy_to(d, stdx::element_aligned);
+  stdx::where(keep, x.y).copy_to(d + kLanes, stdx::element_aligned);
+  stdx::where(keep, x.z).copy_to(d + 2 * kLanes, stdx::element_aligned);
 }
 
 }  // namespace
@@ -103,6 +112,10 @@ Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  /
   const LaneMask fails = trial.normal.broken || trial.shear_failure;
   for (int i = 0; i < kLanes; ++i)
     if (fails[i]) scalar |= 1u << i;
+  const LaneMask keep = lanes_of([scalar](int i) { return scalar >> i & 1u; }) == 0;
+  store_vec3(list.force_b, k0, out.force_b, keep);
+  store_vec3(list.torque_a, k0, out.torque_a, keep);
+  store_vec3(list.torque_b, k0, out.torque_b, keep);
   for (int i = 0; i < kLanes; ++i) {
     if (scalar >> i & 1u) continue;
     InteractionHistory& hi = h[i];
@@ -112,9 +125,6 @@ Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  /
     hi.plastic_rolling_angle = lane(plastic_rolling_angle, i);
     hi.max_opening = trial.normal.max_opening[i];
     hi.state = trial.normal.damaged[i] ? InteractionState::damaged : InteractionState::intact;
-    list.force_b[k0 + i] = lane(out.force_b, i);
-    list.torque_a[k0 + i] = lane(out.torque_a, i);
-    list.torque_b[k0 + i] = lane(out.torque_b, i);
   }
   return scalar;
 }

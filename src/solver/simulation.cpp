@@ -43,10 +43,12 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     if (g > s.groups.size()) return fmt::format("particle group {} has no velocity group", g);
   for (const InteractionList* list : {&s.links, &s.candidates}) {
     const std::size_t m = list->size();
-    for (std::size_t len : {list->b.size(), list->history.size(), list->force_b.size(), list->torque_a.size(),
-                            list->torque_b.size()})
+    for (std::size_t len : {list->b.size(), list->history.size()})
       if (len != m) return "its interaction arrays differ in length";
-    if (list->constant_blocks.size() != constant_block_doubles(m)) return "its interaction constants do not fit its list";
+    const std::size_t blocks = (m + kBlockLinks - 1) / kBlockLinks;
+    if (list->constant_blocks.size() != constant_block_doubles(m) || list->force_b.blocks() != blocks ||
+        list->torque_a.blocks() != blocks || list->torque_b.blocks() != blocks)
+      return "its interaction blocks do not fit its list";
     for (std::size_t k = 0; k < m; ++k)
       if (list->a[k] >= n || list->b[k] >= n) return fmt::format("interaction {} names a particle beyond {}", k, n);
   }
@@ -185,12 +187,12 @@ void Simulation::gather() {
       // The side is data, not a branch: a particle's sides follow no pattern, and a mispredicted
       // branch per entry cost more than the sums (gather 0.61 -> 0.52 s in the bench). f + (-1) x
       // is bitwise f - x.
-      const Vec3* const torque_of_side[2] = {list.torque_a.data(), list.torque_b.data()};
+      const double* const torque_of_side[2] = {list.torque_a.data.data(), list.torque_b.data.data()};
       constexpr double sign_of_side[2] = {-1.0, 1.0};
       for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
         const std::uint32_t entry = adj.entry[e], k = entry >> 1, side = entry & 1u;
         f += sign_of_side[side] * list.force_b[k];
-        t += torque_of_side[side][k];
+        t += Vec3Blocks::at(torque_of_side[side], k);
       }
     }
     particles_.force[i] = f;
