@@ -53,10 +53,15 @@ void fields(Ar& ar, T& p) {
   ar(position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, mass, inertia, group);
 }
 
-template <class Ar, Is<InteractionHistory> T>
+template <class Ar, Is<HistoryBlock> T>
 void fields(Ar& ar, T& h) {
   auto& [shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening, state, failure] = h;
-  ar(shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening, state, failure);
+  for (auto* rows : {&shear_force, &normal, &rolling_angle, &plastic_rolling_angle})
+    for (auto& row : *rows)
+      for (auto& x : row) ar(x);
+  for (auto& x : max_opening) ar(x);
+  for (auto& x : state) ar(x);
+  for (auto& x : failure) ar(x);
 }
 
 template <class Ar, Is<Vec3Blocks> T>
@@ -67,8 +72,8 @@ void fields(Ar& ar, T& v) {
 
 template <class Ar, Is<InteractionList> T>
 void fields(Ar& ar, T& list) {
-  auto& [a, b, constant_blocks, history, force_b, torque_a, torque_b] = list;
-  ar(a, b, constant_blocks, history, force_b, torque_a, torque_b);
+  auto& [a, b, constant_blocks, history_blocks, force_b, torque_a, torque_b] = list;
+  ar(a, b, constant_blocks, history_blocks, force_b, torque_a, torque_b);
 }
 
 template <class Ar, Is<VelocityGroup> T>

@@ -17,11 +17,41 @@ InteractionConstants InteractionList::constants(std::size_t k) const {
   return c;
 }
 
+InteractionHistory InteractionList::history(std::size_t k) const {
+  const HistoryBlock& b = history_blocks[k / kBlockLinks];
+  const std::size_t i = k % kBlockLinks;
+  InteractionHistory h;
+  for (int c = 0; c < 3; ++c) {
+    h.shear_force[c] = b.shear_force[c][i];
+    h.normal[c] = b.normal[c][i];
+    h.rolling_angle[c] = b.rolling_angle[c][i];
+    h.plastic_rolling_angle[c] = b.plastic_rolling_angle[c][i];
+  }
+  h.max_opening = b.max_opening[i];
+  h.state = b.state[i];
+  h.failure = b.failure[i];
+  return h;
+}
+
+void InteractionList::set_history(std::size_t k, const InteractionHistory& h) {
+  HistoryBlock& b = history_blocks[k / kBlockLinks];
+  const std::size_t i = k % kBlockLinks;
+  for (int c = 0; c < 3; ++c) {
+    b.shear_force[c][i] = h.shear_force[c];
+    b.normal[c][i] = h.normal[c];
+    b.rolling_angle[c][i] = h.rolling_angle[c];
+    b.plastic_rolling_angle[c][i] = h.plastic_rolling_angle[c];
+  }
+  b.max_opening[i] = h.max_opening;
+  b.state[i] = h.state;
+  b.failure[i] = h.failure;
+}
+
 void InteractionList::clear() {
   a.clear();
   b.clear();
   constant_blocks.clear();
-  history.clear();
+  history_blocks.clear();
   force_b.data.clear();
   torque_a.data.clear();
   torque_b.data.clear();
@@ -34,7 +64,8 @@ void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionC
   constant_blocks.resize(constant_block_doubles(a.size()), 0.0);  // a new block, when one begins
   const std::size_t slot = constant_slot(a.size() - 1);
   for (std::size_t f = 0; f < kConstantCount; ++f) constant_blocks[slot + f * kBlockLinks] = c.*kConstantFields[f];
-  history.push_back(h);
+  history_blocks.resize(link_blocks(a.size()));
+  set_history(a.size() - 1, h);
   for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
 }
 

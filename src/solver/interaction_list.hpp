@@ -13,6 +13,8 @@ namespace cdem {
 
 // The law phase takes the interactions in fixed blocks of this many (solver/law_blocks.hpp).
 inline constexpr std::size_t kBlockLinks = 8;
+// The number of blocks of m interactions (the last one may be partial).
+constexpr std::size_t link_blocks(std::size_t m) { return (m + kBlockLinks - 1) / kBlockLinks; }
 // The members of InteractionConstants, in their order: the fields of a constant block.
 inline constexpr double InteractionConstants::* kConstantFields[] = {
     &InteractionConstants::normal_stiffness, &InteractionConstants::shear_stiffness,
@@ -39,9 +41,24 @@ struct Vec3Blocks {
     x[kBlockLinks] = v.y;
     x[2 * kBlockLinks] = v.z;
   }
-  void resize(std::size_t m) { data.resize((m + kBlockLinks - 1) / kBlockLinks * 3 * kBlockLinks, 0.0); }
+  void resize(std::size_t m) { data.resize(link_blocks(m) * 3 * kBlockLinks, 0.0); }
   std::size_t blocks() const { return data.size() / (3 * kBlockLinks); }
 };
+
+// The histories of a block of kBlockLinks interactions, member by member (lane i: interaction
+// kBlockLinks j + i), so that the law lanes read and write a component of a block with one vector
+// load or store. Zero bytes are kBlockLinks default histories (state none, failure none).
+struct HistoryBlock {
+  double shear_force[3][kBlockLinks] = {};
+  double normal[3][kBlockLinks] = {};
+  double rolling_angle[3][kBlockLinks] = {};
+  double plastic_rolling_angle[3][kBlockLinks] = {};
+  double max_opening[kBlockLinks] = {};
+  InteractionState state[kBlockLinks] = {};
+  FailureMode failure[kBlockLinks] = {};
+};
+static_assert(sizeof(HistoryBlock) == (13 * sizeof(double) + 2) * kBlockLinks,
+              "no padding bytes: the tests compare blocks as their bytes");
 
 struct InteractionList {
   std::vector<std::uint32_t> a, b;
@@ -51,18 +68,22 @@ struct InteractionList {
   // (one vector load, not a gather). The last block is padded with zeros. One interaction's:
   // constants(k).
   std::vector<double> constant_blocks;
-  std::vector<InteractionHistory> history;
+  std::vector<HistoryBlock> history_blocks;  // interaction k's: history(k), set_history(k, h)
   Vec3Blocks force_b, torque_a, torque_b;  // actions of the last evaluation
 
   std::size_t size() const { return a.size(); }
   InteractionConstants constants(std::size_t k) const;
+  InteractionHistory history(std::size_t k) const;
+  void set_history(std::size_t k, const InteractionHistory& h);
+  InteractionState state(std::size_t k) const { return history_blocks[k / kBlockLinks].state[k % kBlockLinks]; }
+  InteractionState& state(std::size_t k) { return history_blocks[k / kBlockLinks].state[k % kBlockLinks]; }
   void clear();
   void add(std::uint32_t ia, std::uint32_t ib, const InteractionConstants& c, const InteractionHistory& h);
 };
 
 // The length of InteractionList::constant_blocks for m interactions.
 constexpr std::size_t constant_block_doubles(std::size_t m) {
-  return (m + kBlockLinks - 1) / kBlockLinks * kConstantCount * kBlockLinks;
+  return link_blocks(m) * kConstantCount * kBlockLinks;
 }
 
 // For each particle, the interactions it takes part in, in increasing interaction order.

@@ -12,7 +12,7 @@ namespace cdem {
 void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& p, const LawSettings& s, double dt,
                          LawEvents& events) {
   const std::uint32_t ia = list.a[k], ib = list.b[k];
-  InteractionHistory& h = list.history[k];
+  InteractionHistory h = list.history(k);
   if (h.state == InteractionState::none) {  // an apart candidate: skip the law unless touching
     const double reach = p.radius[ia] + p.radius[ib];
     if (norm2(p.position[ib] - p.position[ia]) > reach * reach) {
@@ -24,6 +24,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
                            p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
   const bool was_apart = h.state == InteractionState::none;
   const PairActions act = evaluate_interaction(kin, list.constants(k), s, h);
+  list.set_history(k, h);
   list.force_b.set(k, act.force_b);
   list.torque_a.set(k, act.torque_a);
   list.torque_b.set(k, act.torque_b);
@@ -31,7 +32,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   if (was_apart && h.state == InteractionState::contact) ++events.created;
 }
 
-std::size_t law_blocks(std::size_t m) { return (m + kLanes - 1) / kLanes; }
+std::size_t law_blocks(std::size_t m) { return link_blocks(m); }
 
 void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p, const LawSettings& s, double dt,
                         LawEvents& events) {
@@ -44,16 +45,6 @@ void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p
 
 namespace {
 
-// What the lanes read of a record, as consecutive doubles at fixed places.
-// History: shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening.
-constexpr std::size_t kHistoryDoubles = 13;
-constexpr std::size_t kHistoryStride = sizeof(InteractionHistory) / sizeof(double);
-static_assert(sizeof(InteractionHistory) % sizeof(double) == 0);
-static_assert(offsetof(InteractionHistory, shear_force) == 0 &&
-              offsetof(InteractionHistory, normal) == 3 * sizeof(double) &&
-              offsetof(InteractionHistory, rolling_angle) == 6 * sizeof(double) &&
-              offsetof(InteractionHistory, plastic_rolling_angle) == 9 * sizeof(double) &&
-              offsetof(InteractionHistory, max_opening) == 12 * sizeof(double));
 static_assert(kBlockLinks == kLanes, "a block of the list is one pack of lanes");
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
@@ -61,10 +52,13 @@ Vec3Lanes load_vec3(const std::vector<Vec3>& v, const std::uint32_t* index) {  /
   return vec3_of(load_columns<3, 3>(&v[0].x, index));
 }
 
-// Lanes `keep` of x into the block of a Vec3Blocks that begins at interaction k0: three masked
-// vector stores, one a component.
-void store_vec3(Vec3Blocks& v, std::size_t k0, const Vec3Lanes& x, const LaneMask& keep) {
-  double* const d = v.data.data() + Vec3Blocks::slot(k0);
+// A block's rows (HistoryBlock, Vec3Blocks): kLanes consecutive doubles a component.
+Lanes load_row(const double* row) { return Lanes(row, stdx::element_aligned); }
+Vec3Lanes load_rows(const double (&rows)[3][kLanes]) {
+  return {load_row(rows[0]), load_row(rows[1]), load_row(rows[2])};
+}
+// Lanes `keep` of x into the rows at d: three masked vector stores.
+void store_rows(double* d, const Vec3Lanes& x, const LaneMask& keep) {
   stdx::where(keep, x.x).copy_to(d, stdx::element_aligned);
   stdx::where(keep, x.y).copy_to(d + kLanes, stdx::element_aligned);
   stdx::where(keep, x.z).copy_to(d + 2 * kLanes, stdx::element_aligned);
@@ -77,10 +71,10 @@ void store_vec3(Vec3Blocks& v, std::size_t k0, const Vec3Lanes& x, const LaneMas
 [[gnu::flatten]] unsigned evaluate_cohesive_lanes(InteractionList& list, std::size_t k0, const Particles& p,
                                                   const LawSettings& s, double dt) {
   constexpr unsigned all = (1u << kLanes) - 1;
-  InteractionHistory* const h = &list.history[k0];
+  HistoryBlock& h = list.history_blocks[k0 / kLanes];
   unsigned scalar = 0;
   for (int i = 0; i < kLanes; ++i)
-    if (h[i].state != InteractionState::intact && h[i].state != InteractionState::damaged) scalar |= 1u << i;
+    if (h.state[i] != InteractionState::intact && h.state[i] != InteractionState::damaged) scalar |= 1u << i;
   if (scalar == all) return all;
 
   const std::uint32_t* const a = &list.a[k0];
@@ -99,13 +93,13 @@ void store_vec3(Vec3Blocks& v, std::size_t k0, const Vec3Lanes& x, const LaneMas
   const auto field = [cb](std::size_t f) { return Lanes(cb + f * kLanes, stdx::element_aligned); };
   const InteractionConstantsOf<Lanes> con{field(0), field(1), field(2), field(3), field(4), field(5)};
   static_assert(kConstantCount == 6);
-  const Columns<kHistoryDoubles> hc = load_columns<kHistoryDoubles, kHistoryStride>(&h[0].shear_force.x, kConsecutive);
-  Vec3Lanes rolling_angle{hc[6], hc[7], hc[8]};
-  Vec3Lanes plastic_rolling_angle{hc[9], hc[10], hc[11]};
+  Vec3Lanes rolling_angle = load_rows(h.rolling_angle);
+  Vec3Lanes plastic_rolling_angle = load_rows(h.plastic_rolling_angle);
 
   // The same templates, in the same order, as cohesive_law does for one link.
-  const PairGeometryOf<Lanes> g = pair_geometry(kin, Vec3Lanes{hc[3], hc[4], hc[5]});
-  const CohesiveTrialOf<Lanes> trial = cohesive_trial(kin, g, con, s, hc[12], Vec3Lanes{hc[0], hc[1], hc[2]});
+  const PairGeometryOf<Lanes> g = pair_geometry(kin, load_rows(h.normal));
+  const CohesiveTrialOf<Lanes> trial =
+      cohesive_trial(kin, g, con, s, load_row(h.max_opening), load_rows(h.shear_force));
   const PairActionsOf<Lanes> out = cohesive_actions(kin, g, con, s, trial, rolling_angle, plastic_rolling_angle);
 
   // A link that fails in this step is left to the scalar law, from its untouched history.
@@ -113,19 +107,16 @@ void store_vec3(Vec3Blocks& v, std::size_t k0, const Vec3Lanes& x, const LaneMas
   for (int i = 0; i < kLanes; ++i)
     if (fails[i]) scalar |= 1u << i;
   const LaneMask keep = lanes_of([scalar](int i) { return scalar >> i & 1u; }) == 0;
-  store_vec3(list.force_b, k0, out.force_b, keep);
-  store_vec3(list.torque_a, k0, out.torque_a, keep);
-  store_vec3(list.torque_b, k0, out.torque_b, keep);
-  for (int i = 0; i < kLanes; ++i) {
-    if (scalar >> i & 1u) continue;
-    InteractionHistory& hi = h[i];
-    hi.shear_force = lane(trial.shear_force, i);
-    hi.normal = lane(g.normal, i);
-    hi.rolling_angle = lane(rolling_angle, i);
-    hi.plastic_rolling_angle = lane(plastic_rolling_angle, i);
-    hi.max_opening = trial.normal.max_opening[i];
-    hi.state = trial.normal.damaged[i] ? InteractionState::damaged : InteractionState::intact;
-  }
+  store_rows(h.shear_force[0], trial.shear_force, keep);
+  store_rows(h.normal[0], g.normal, keep);
+  store_rows(h.rolling_angle[0], rolling_angle, keep);
+  store_rows(h.plastic_rolling_angle[0], plastic_rolling_angle, keep);
+  stdx::where(keep, trial.normal.max_opening).copy_to(h.max_opening, stdx::element_aligned);
+  for (int i = 0; i < kLanes; ++i)
+    if (keep[i]) h.state[i] = trial.normal.damaged[i] ? InteractionState::damaged : InteractionState::intact;
+  store_rows(&list.force_b.data[Vec3Blocks::slot(k0)], out.force_b, keep);
+  store_rows(&list.torque_a.data[Vec3Blocks::slot(k0)], out.torque_a, keep);
+  store_rows(&list.torque_b.data[Vec3Blocks::slot(k0)], out.torque_b, keep);
   return scalar;
 }
 

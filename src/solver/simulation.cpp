@@ -43,10 +43,10 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     if (g > s.groups.size()) return fmt::format("particle group {} has no velocity group", g);
   for (const InteractionList* list : {&s.links, &s.candidates}) {
     const std::size_t m = list->size();
-    for (std::size_t len : {list->b.size(), list->history.size()})
-      if (len != m) return "its interaction arrays differ in length";
-    const std::size_t blocks = (m + kBlockLinks - 1) / kBlockLinks;
-    if (list->constant_blocks.size() != constant_block_doubles(m) || list->force_b.blocks() != blocks ||
+    if (list->b.size() != m) return "its interaction arrays differ in length";
+    const std::size_t blocks = link_blocks(m);
+    if (list->constant_blocks.size() != constant_block_doubles(m) || list->history_blocks.size() != blocks ||
+        list->force_b.blocks() != blocks ||
         list->torque_a.blocks() != blocks || list->torque_b.blocks() != blocks)
       return "its interaction blocks do not fit its list";
     for (std::size_t k = 0; k < m; ++k)
@@ -67,8 +67,8 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
       settings_(law_settings(material)),
       options_(options),
       groups_(std::move(groups)) {
-  for (auto& h : links_.history)
-    if (h.state == InteractionState::none) h.state = InteractionState::intact;
+  for (std::size_t k = 0; k < links_.size(); ++k)
+    if (links_.state(k) == InteractionState::none) links_.state(k) = InteractionState::intact;
   for (std::uint8_t g : particles_.group)
     if (g > groups_.size())
       throw InputError(fmt::format("particle group {} has no velocity group (only {} defined)", g, groups_.size()));
@@ -148,7 +148,7 @@ void Simulation::rebuild_candidates() {
     const bool kept = old < candidates_.size() && candidates_.a[old] == p.a && candidates_.b[old] == p.b;
     const double ra = particles_.radius[p.a], rb = particles_.radius[p.b];
     next.add(p.a, p.b, kept ? candidates_.constants(old) : interaction_constants(ra, rb, ra + rb, material_),
-             kept ? candidates_.history[old] : InteractionHistory{});
+             kept ? candidates_.history(old) : InteractionHistory{});
   }
   candidates_ = std::move(next);
   candidate_adjacency_.build(particles_.size(), candidates_);
@@ -259,7 +259,7 @@ void Simulation::measure_energy() {
 
 std::size_t Simulation::active_contacts() const {
   std::size_t n = 0;
-  for (const auto& h : candidates_.history) n += h.state == InteractionState::contact;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) n += candidates_.state(k) == InteractionState::contact;
   return n;
 }
 
@@ -268,7 +268,7 @@ double Simulation::elastic_energy() const {
   for (const InteractionList* list : {&links_, &candidates_})
     for (std::size_t k = 0; k < list->size(); ++k) {
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e += interaction_elastic_energy(d, list->constants(k), settings_, list->history[k]);
+      e += interaction_elastic_energy(d, list->constants(k), settings_, list->history(k));
     }
   return e;
 }
@@ -283,7 +283,7 @@ Vec3 Simulation::group_force(std::uint8_t group) const {
 std::vector<double> Simulation::particle_damage() const {
   std::vector<double> broken(particles_.size(), 0.0), total(particles_.size(), 0.0);
   for (std::size_t k = 0; k < links_.size(); ++k) {
-    const double b = links_.history[k].state == InteractionState::broken ? 1.0 : 0.0;
+    const double b = links_.state(k) == InteractionState::broken ? 1.0 : 0.0;
     for (std::uint32_t i : {links_.a[k], links_.b[k]}) {
       broken[i] += b;
       total[i] += 1;

@@ -16,7 +16,7 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
       const Vec3 branch = p.position[ib] - p.position[ia];
       const double d = norm(branch);
       // A candidate that touches becomes a contact at its next evaluation: count it already.
-      if (list.history[k].state == InteractionState::none && d > p.radius[ia] + p.radius[ib]) continue;
+      if (list.state(k) == InteractionState::none && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
       const InteractionConstants c = list.constants(k);

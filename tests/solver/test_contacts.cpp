@@ -24,7 +24,7 @@ InteractionHistory slide_contact(double skin, int steps) {
   Simulation sim(std::move(p), InteractionList{}, m, o, {fixed, moving});
   sim.run(static_cast<std::uint64_t>(steps));
   EXPECT_EQ(sim.contacts_created(), 1u);
-  return sim.contacts().history.at(0);
+  return sim.contacts().history(0);
 }
 
 TEST(SolverContacts, HistorySurvivesVerletRebuilds) {
@@ -52,7 +52,7 @@ TEST(SolverContacts, LinkedPairsAreNeverContacts) {
   sim.run(500);
   EXPECT_EQ(sim.contacts().size(), 0u);
   EXPECT_EQ(sim.contacts_created(), 0u);
-  EXPECT_EQ(sim.links().history[0].state, InteractionState::intact);
+  EXPECT_EQ(sim.links().state(0), InteractionState::intact);
 }
 
 }  // namespace

@@ -54,8 +54,8 @@ Simulation two_sphere_oscillator(double safety) {
 TEST(SolverEnergy, TwoSphereOscillatorConservesEnergy) {
   Simulation sim = two_sphere_oscillator(0.02);
   EXPECT_LT(max_energy_drift(sim, 100000), 1e-3);
-  EXPECT_EQ(sim.links().history[0].state, InteractionState::intact);  // stayed elastic: the test is fair
-  EXPECT_GT(norm(sim.links().history[0].shear_force), 0.0);
+  EXPECT_EQ(sim.links().state(0), InteractionState::intact);  // stayed elastic: the test is fair
+  EXPECT_GT(norm(sim.links().history(0).shear_force), 0.0);
 }
 
 Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
@@ -77,8 +77,9 @@ Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
 }
 
 bool all_intact(const Simulation& sim) {
-  return std::all_of(sim.links().history.begin(), sim.links().history.end(),
-                     [](const InteractionHistory& h) { return h.state == InteractionState::intact; });
+  for (std::size_t k = 0; k < sim.links().size(); ++k)
+    if (sim.links().state(k) != InteractionState::intact) return false;
+  return true;
 }
 
 // Equal spheres: the MTL stores Kr |theta_r|^2 (MODEL.md 1.7), so the whole cluster is conservative.

@@ -95,7 +95,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
     const unsigned to_scalar = evaluate_cohesive_lanes(lanes.list, j * kLanes, lanes.particles, s, kDt);
     for (int i = 0; i < kLanes; ++i) {
       const std::size_t k = j * kLanes + i;
-      const InteractionState before = start.list.history[k].state;
+      const InteractionState before = start.list.state(k);
       LawEvents events;
       evaluate_scalar_law(scalar.list, k, scalar.particles, s, kDt, events);
       scalar_events.tensile += events.tensile;
@@ -107,7 +107,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
         ++left;
         evaluate_scalar_law(lanes.list, k, lanes.particles, s, kDt, lane_events);
       }
-      const InteractionHistory &x = lanes.list.history[k], &y = scalar.list.history[k];
+      const InteractionHistory x = lanes.list.history(k), y = scalar.list.history(k);
       const std::string at = " of link " + std::to_string(k);
       EXPECT_EQ(x.state, y.state) << at;
       EXPECT_EQ(x.failure, y.failure) << at;
@@ -139,9 +139,9 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
 TEST(LawBlocks, HoldingLinksStayInTheLanes) {
   Links links = random_links(8 * 50, 3);
   for (std::size_t k = 0; k < links.list.size(); ++k) {
-    InteractionHistory& h = links.list.history[k];
-    h = InteractionHistory{};
+    InteractionHistory h;
     h.state = InteractionState::intact;
+    links.list.set_history(k, h);
     const Vec3 xa = links.particles.position[2 * k], xb = links.particles.position[2 * k + 1];
     links.particles.position[2 * k + 1] = xa + links.list.constants(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }

@@ -13,7 +13,7 @@ namespace {
 
 struct Outcome {
   Particles particles;
-  std::vector<InteractionHistory> links;
+  InteractionList links;
   std::uint64_t broken = 0;
   std::uint64_t contacts = 0;
 };
@@ -26,7 +26,7 @@ Outcome crush(int threads) {
   options.min_parallel_items = 0;  // every loop parallel, however short
   Simulation sim = testing::crushed_prism(options);
   sim.run(3000);
-  Outcome out{sim.particles(), sim.links().history, sim.failures().tensile + sim.failures().shear,
+  Outcome out{sim.particles(), sim.links(), sim.failures().tensile + sim.failures().shear,
               sim.contacts_created()};
   omp_set_num_threads(omp_get_num_procs());
   return out;
@@ -47,10 +47,10 @@ TEST(SolverThreads, OneAndTwoThreadsGiveBitwiseEqualStates) {
   EXPECT_EQ(one.broken, two.broken);
   EXPECT_EQ(one.contacts, two.contacts);
   bool same_history = one.links.size() == two.links.size();
-  for (std::size_t k = 0; same_history && k < one.links.size(); ++k)
-    same_history = one.links[k].state == two.links[k].state &&
-                   one.links[k].shear_force == two.links[k].shear_force &&
-                   one.links[k].rolling_angle == two.links[k].rolling_angle;
+  for (std::size_t k = 0; same_history && k < one.links.size(); ++k) {
+    const InteractionHistory x = one.links.history(k), y = two.links.history(k);
+    same_history = x.state == y.state && x.shear_force == y.shear_force && x.rolling_angle == y.rolling_angle;
+  }
   EXPECT_TRUE(same_history);
 }
 

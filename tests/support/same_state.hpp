@@ -18,15 +18,6 @@ bool same_bits(const std::vector<T>& x, const std::vector<T>& y) {
   return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(T)) == 0);
 }
 
-inline bool same_histories(const std::vector<InteractionHistory>& x, const std::vector<InteractionHistory>& y) {
-  bool same = x.size() == y.size();
-  for (std::size_t k = 0; same && k < x.size(); ++k)
-    same = same_bits(x[k].shear_force, y[k].shear_force) && same_bits(x[k].normal, y[k].normal) &&
-           same_bits(x[k].rolling_angle, y[k].rolling_angle) &&
-           same_bits(x[k].plastic_rolling_angle, y[k].plastic_rolling_angle) &&
-           same_bits(x[k].max_opening, y[k].max_opening) && x[k].state == y[k].state && x[k].failure == y[k].failure;
-  return same;
-}
 
 inline bool same_groups(const std::vector<VelocityGroup>& x, const std::vector<VelocityGroup>& y) {
   bool same = x.size() == y.size();
@@ -61,7 +52,7 @@ inline std::string state_difference(const SimulationSnapshot& x, const Simulatio
     check(n + ".a", same_bits(l.a, m.a));
     check(n + ".b", same_bits(l.b, m.b));
     check(n + ".constants", same_bits(l.constant_blocks, m.constant_blocks));
-    check(n + ".history", same_histories(l.history, m.history));
+    check(n + ".history", same_bits(l.history_blocks, m.history_blocks));
     check(n + ".force_b", same_bits(l.force_b.data, m.force_b.data));
     check(n + ".torque_a", same_bits(l.torque_a.data, m.torque_a.data));
     check(n + ".torque_b", same_bits(l.torque_b.data, m.torque_b.data));
