@@ -48,13 +48,13 @@ Lanes lanes_of(F&& f) {
   return Lanes([&](auto i) { return static_cast<double>(f(static_cast<int>(i))); });
 }
 
-// The records of a block, in an array of records of Stride doubles: lane i is the record at
-// base + index[i] * Stride (index[i] = i for kLanes consecutive records), its field c the double
-// c of the record. The records are read as their object representation: every member read must
-// be a double at a fixed place (the callers check it with offsetof).
+// Records of a block picked by index (the two spheres of each link), in an array of records of
+// Stride doubles: lane i is the record at base + index[i] * Stride, its field c the double c of
+// the record. The records are read as their object representation: every member read must be a
+// double at a fixed place. (The interactions' own data is blocked, solver/interaction_list.hpp,
+// and read with plain vector loads.)
 template <std::size_t N>
 using Columns = std::array<Lanes, N>;
-inline constexpr std::uint32_t kConsecutive[kLanes] = {0, 1, 2, 3, 4, 5, 6, 7};
 
 // columns[c] lane i = field c of record index[i]. AVX-512: one gather instruction a field (on
 // this project's machines cheaper than loading the records whole and transposing them).
@@ -78,8 +78,5 @@ Columns<N> load_columns(const double* base, const std::uint32_t* index) {
 }
 
 inline Vec3Lanes vec3_of(const Columns<3>& c) { return {c[0], c[1], c[2]}; }
-// Lane i of v. The callers store the lanes one member at a time: scatters, and transposes in
-// registers with masked stores of whole records, were slower on this project's machines.
-inline Vec3 lane(const Vec3Lanes& v, int i) { return {v.x[i], v.y[i], v.z[i]}; }
 
 }  // namespace cdem
