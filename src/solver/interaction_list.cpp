@@ -79,8 +79,8 @@ void Adjacency::build(std::size_t n_particles, const InteractionList& list) {
   entry.assign(offset.back(), 0);
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (std::size_t k = 0; k < list.size(); ++k) {  // increasing k: a fixed gathering order
-    entry[fill[list.a[k]]++] = static_cast<std::uint32_t>(2 * k);
-    entry[fill[list.b[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
+    entry[fill[list.a[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k));
+    entry[fill[list.b[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k) + 1);
   }
 }
 

@@ -30,11 +30,14 @@ struct Vec3Blocks {
   std::vector<double> data;
 
   static constexpr std::size_t slot(std::size_t k) { return k / kBlockLinks * 3 * kBlockLinks + k % kBlockLinks; }
-  static Vec3 at(const double* data, std::size_t k) {
-    const double* const x = data + slot(k);
+  static constexpr std::size_t interaction(std::size_t slot) {  // the inverse of slot
+    return slot / (3 * kBlockLinks) * kBlockLinks + slot % kBlockLinks;
+  }
+  static Vec3 at_slot(const double* data, std::size_t slot) {
+    const double* const x = data + slot;
     return {x[0], x[kBlockLinks], x[2 * kBlockLinks]};
   }
-  Vec3 operator[](std::size_t k) const { return at(data.data(), k); }
+  Vec3 operator[](std::size_t k) const { return at_slot(data.data(), slot(k)); }
   void set(std::size_t k, const Vec3& v) {
     double* const x = data.data() + slot(k);
     x[0] = v.x;
@@ -87,7 +90,8 @@ constexpr std::size_t constant_block_doubles(std::size_t m) {
 }
 
 // For each particle, the interactions it takes part in, in increasing interaction order.
-// entry = 2 k + side, side 0: the particle is a of interaction k, 1: it is b.
+// entry = 2 Vec3Blocks::slot(k) + side, side 0: the particle is a of interaction k, 1: it is b
+// (the slot, not k, so that the gathering finds the actions without the arithmetic of slot).
 struct Adjacency {
   std::vector<std::uint32_t> offset;  // size n + 1
   std::vector<std::uint32_t> entry;

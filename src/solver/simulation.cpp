@@ -24,7 +24,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // The link partners of each particle, for excluding linked pairs from the contact candidates.
 bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i, std::uint32_t j) {
   for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-    const std::uint32_t k = adj.entry[e] >> 1;
+    const std::size_t k = Vec3Blocks::interaction(adj.entry[e] >> 1);
     if (links.a[k] == j || links.b[k] == j) return true;
   }
   return false;
@@ -190,9 +190,9 @@ void Simulation::gather() {
       const double* const torque_of_side[2] = {list.torque_a.data.data(), list.torque_b.data.data()};
       constexpr double sign_of_side[2] = {-1.0, 1.0};
       for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-        const std::uint32_t entry = adj.entry[e], k = entry >> 1, side = entry & 1u;
-        f += sign_of_side[side] * list.force_b[k];
-        t += Vec3Blocks::at(torque_of_side[side], k);
+        const std::uint32_t entry = adj.entry[e], slot = entry >> 1, side = entry & 1u;
+        f += sign_of_side[side] * Vec3Blocks::at_slot(list.force_b.data.data(), slot);
+        t += Vec3Blocks::at_slot(torque_of_side[side], slot);
       }
     }
     particles_.force[i] = f;
