@@ -1,52 +1,6 @@
 #include "solver/interaction_list.hpp"
 
 namespace cdem {
-namespace {
-
-// Where field 0 of interaction k's constants lies in constant_blocks (field f: kBlockLinks * f on).
-std::size_t constant_slot(std::size_t k) {
-  return k / kBlockLinks * kConstantCount * kBlockLinks + k % kBlockLinks;
-}
-
-}  // namespace
-
-InteractionConstants InteractionList::constants(std::size_t k) const {
-  const std::size_t slot = constant_slot(k);
-  InteractionConstants c;
-  for (std::size_t f = 0; f < kConstantCount; ++f) c.*kConstantFields[f] = constant_blocks[slot + f * kBlockLinks];
-  return c;
-}
-
-InteractionHistory InteractionList::history(std::size_t k) const {
-  const HistoryBlock& b = history_blocks[k / kBlockLinks];
-  const std::size_t i = k % kBlockLinks;
-  InteractionHistory h;
-  for (int c = 0; c < 3; ++c) {
-    h.shear_force[c] = b.shear_force[c][i];
-    h.normal[c] = b.normal[c][i];
-    h.rolling_angle[c] = b.rolling_angle[c][i];
-    h.plastic_rolling_angle[c] = b.plastic_rolling_angle[c][i];
-  }
-  h.max_opening = b.max_opening[i];
-  h.state = b.state[i];
-  h.failure = b.failure[i];
-  return h;
-}
-
-void InteractionList::set_history(std::size_t k, const InteractionHistory& h) {
-  HistoryBlock& b = history_blocks[k / kBlockLinks];
-  const std::size_t i = k % kBlockLinks;
-  for (int c = 0; c < 3; ++c) {
-    b.shear_force[c][i] = h.shear_force[c];
-    b.normal[c][i] = h.normal[c];
-    b.rolling_angle[c][i] = h.rolling_angle[c];
-    b.plastic_rolling_angle[c][i] = h.plastic_rolling_angle[c];
-  }
-  b.max_opening[i] = h.max_opening;
-  b.state[i] = h.state;
-  b.failure[i] = h.failure;
-}
-
 void InteractionList::clear() {
   a.clear();
   b.clear();

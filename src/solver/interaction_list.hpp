@@ -88,6 +88,48 @@ struct InteractionList {
 constexpr std::size_t constant_block_doubles(std::size_t m) {
   return link_blocks(m) * kConstantCount * kBlockLinks;
 }
+// Where field 0 of interaction k's constants lies in constant_blocks (field f: kBlockLinks f on).
+constexpr std::size_t constant_slot(std::size_t k) {
+  return k / kBlockLinks * kConstantCount * kBlockLinks + k % kBlockLinks;
+}
+
+// One interaction's records, defined here so that the scalar law's loop inlines them.
+inline InteractionConstants InteractionList::constants(std::size_t k) const {
+  const std::size_t slot = constant_slot(k);
+  InteractionConstants c;
+  for (std::size_t f = 0; f < kConstantCount; ++f) c.*kConstantFields[f] = constant_blocks[slot + f * kBlockLinks];
+  return c;
+}
+
+inline InteractionHistory InteractionList::history(std::size_t k) const {
+  const HistoryBlock& b = history_blocks[k / kBlockLinks];
+  const std::size_t i = k % kBlockLinks;
+  InteractionHistory h;
+  for (int c = 0; c < 3; ++c) {
+    h.shear_force[c] = b.shear_force[c][i];
+    h.normal[c] = b.normal[c][i];
+    h.rolling_angle[c] = b.rolling_angle[c][i];
+    h.plastic_rolling_angle[c] = b.plastic_rolling_angle[c][i];
+  }
+  h.max_opening = b.max_opening[i];
+  h.state = b.state[i];
+  h.failure = b.failure[i];
+  return h;
+}
+
+inline void InteractionList::set_history(std::size_t k, const InteractionHistory& h) {
+  HistoryBlock& b = history_blocks[k / kBlockLinks];
+  const std::size_t i = k % kBlockLinks;
+  for (int c = 0; c < 3; ++c) {
+    b.shear_force[c][i] = h.shear_force[c];
+    b.normal[c][i] = h.normal[c];
+    b.rolling_angle[c][i] = h.rolling_angle[c];
+    b.plastic_rolling_angle[c][i] = h.plastic_rolling_angle[c];
+  }
+  b.max_opening[i] = h.max_opening;
+  b.state[i] = h.state;
+  b.failure[i] = h.failure;
+}
 
 // For each particle, the interactions it takes part in, in increasing interaction order.
 // entry = 2 Vec3Blocks::slot(k) + side, side 0: the particle is a of interaction k, 1: it is b
