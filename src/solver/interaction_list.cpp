@@ -1,6 +1,7 @@
 #include "solver/interaction_list.hpp"
 
 namespace cdem {
+
 void InteractionList::clear() {
   a.clear();
   b.clear();

@@ -1,7 +1,8 @@
 // Interactions as parallel arrays: the pair, its constants, its history and the actions of the
-// last evaluation. Each interaction writes only its own slots, so the laws can run in parallel;
-// the particles then gather their slots in a fixed order (Adjacency), which makes the sums
-// bitwise independent of the number of threads.
+// last evaluation, the last three in blocks of kBlockLinks interactions for the law lanes
+// (docs/performance.md). Each interaction writes only its own slots, so the laws can run in
+// parallel; the particles then gather their slots in a fixed order (Adjacency), which makes the
+// sums bitwise independent of the number of threads.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -66,10 +67,9 @@ static_assert(sizeof(HistoryBlock) == (13 * sizeof(double) + 2) * kBlockLinks,
 struct InteractionList {
   std::vector<std::uint32_t> a, b;
   // The constants, which never change once an interaction is added, blocked for the law lanes:
-  // field f of interaction k is constant_blocks[(k / kBlockLinks * kConstantCount + f) *
-  // kBlockLinks + k % kBlockLinks], so that a field of a block is kBlockLinks consecutive doubles
-  // (one vector load, not a gather). The last block is padded with zeros. One interaction's:
-  // constants(k).
+  // field f of interaction k is constant_blocks[constant_slot(k) + f * kBlockLinks], so that a
+  // field of a block is kBlockLinks consecutive doubles (one vector load, not a gather). The last
+  // block is padded with zeros. One interaction's: constants(k).
   std::vector<double> constant_blocks;
   std::vector<HistoryBlock> history_blocks;  // interaction k's: history(k), set_history(k, h)
   Vec3Blocks force_b, torque_a, torque_b;  // actions of the last evaluation
