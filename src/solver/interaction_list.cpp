@@ -5,22 +5,23 @@ namespace cdem {
 void InteractionList::clear() {
   a.clear();
   b.clear();
-  constants.clear();
-  history.clear();
-  force_b.clear();
-  torque_a.clear();
-  torque_b.clear();
+  constant_blocks.clear();
+  history_blocks.clear();
+  force_b.data.clear();
+  torque_a.data.clear();
+  torque_b.data.clear();
 }
 
 void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionConstants& c,
                           const InteractionHistory& h) {
   a.push_back(ia);
   b.push_back(ib);
-  constants.push_back(c);
-  history.push_back(h);
-  force_b.push_back({});
-  torque_a.push_back({});
-  torque_b.push_back({});
+  constant_blocks.resize(constant_block_doubles(a.size()), 0.0);  // a new block, when one begins
+  const std::size_t slot = constant_slot(a.size() - 1);
+  for (std::size_t f = 0; f < kConstantCount; ++f) constant_blocks[slot + f * kBlockLinks] = c.*kConstantFields[f];
+  history_blocks.resize(link_blocks(a.size()));
+  set_history(a.size() - 1, h);
+  for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
 }
 
 void Adjacency::build(std::size_t n_particles, const InteractionList& list) {
@@ -33,8 +34,8 @@ void Adjacency::build(std::size_t n_particles, const InteractionList& list) {
   entry.assign(offset.back(), 0);
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (std::size_t k = 0; k < list.size(); ++k) {  // increasing k: a fixed gathering order
-    entry[fill[list.a[k]]++] = static_cast<std::uint32_t>(2 * k);
-    entry[fill[list.b[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
+    entry[fill[list.a[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k));
+    entry[fill[list.b[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k) + 1);
   }
 }
 

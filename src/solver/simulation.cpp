@@ -24,7 +24,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // The link partners of each particle, for excluding linked pairs from the contact candidates.
 bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i, std::uint32_t j) {
   for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-    const std::uint32_t k = adj.entry[e] >> 1;
+    const std::size_t k = Vec3Blocks::interaction(adj.entry[e] >> 1);
     if (links.a[k] == j || links.b[k] == j) return true;
   }
   return false;
@@ -43,9 +43,12 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     if (g > s.groups.size()) return fmt::format("particle group {} has no velocity group", g);
   for (const InteractionList* list : {&s.links, &s.candidates}) {
     const std::size_t m = list->size();
-    for (std::size_t len : {list->b.size(), list->constants.size(), list->history.size(), list->force_b.size(),
-                            list->torque_a.size(), list->torque_b.size()})
-      if (len != m) return "its interaction arrays differ in length";
+    if (list->b.size() != m) return "its interaction arrays differ in length";
+    const std::size_t blocks = link_blocks(m);
+    if (list->constant_blocks.size() != constant_block_doubles(m) || list->history_blocks.size() != blocks ||
+        list->force_b.blocks() != blocks ||
+        list->torque_a.blocks() != blocks || list->torque_b.blocks() != blocks)
+      return "its interaction blocks do not fit its list";
     for (std::size_t k = 0; k < m; ++k)
       if (list->a[k] >= n || list->b[k] >= n) return fmt::format("interaction {} names a particle beyond {}", k, n);
   }
@@ -64,8 +67,8 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
       settings_(law_settings(material)),
       options_(options),
       groups_(std::move(groups)) {
-  for (auto& h : links_.history)
-    if (h.state == InteractionState::none) h.state = InteractionState::intact;
+  for (std::size_t k = 0; k < links_.size(); ++k)
+    if (links_.state(k) == InteractionState::none) links_.state(k) = InteractionState::intact;
   for (std::uint8_t g : particles_.group)
     if (g > groups_.size())
       throw InputError(fmt::format("particle group {} has no velocity group (only {} defined)", g, groups_.size()));
@@ -144,8 +147,8 @@ void Simulation::rebuild_candidates() {
       ++old;
     const bool kept = old < candidates_.size() && candidates_.a[old] == p.a && candidates_.b[old] == p.b;
     const double ra = particles_.radius[p.a], rb = particles_.radius[p.b];
-    next.add(p.a, p.b, kept ? candidates_.constants[old] : interaction_constants(ra, rb, ra + rb, material_),
-             kept ? candidates_.history[old] : InteractionHistory{});
+    next.add(p.a, p.b, kept ? candidates_.constants(old) : interaction_constants(ra, rb, ra + rb, material_),
+             kept ? candidates_.history(old) : InteractionHistory{});
   }
   candidates_ = std::move(next);
   candidate_adjacency_.build(particles_.size(), candidates_);
@@ -184,12 +187,12 @@ void Simulation::gather() {
       // The side is data, not a branch: a particle's sides follow no pattern, and a mispredicted
       // branch per entry cost more than the sums (gather 0.61 -> 0.52 s in the bench). f + (-1) x
       // is bitwise f - x.
-      const Vec3* const torque_of_side[2] = {list.torque_a.data(), list.torque_b.data()};
+      const double* const torque_of_side[2] = {list.torque_a.data.data(), list.torque_b.data.data()};
       constexpr double sign_of_side[2] = {-1.0, 1.0};
       for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-        const std::uint32_t entry = adj.entry[e], k = entry >> 1, side = entry & 1u;
-        f += sign_of_side[side] * list.force_b[k];
-        t += torque_of_side[side][k];
+        const std::uint32_t entry = adj.entry[e], slot = entry >> 1, side = entry & 1u;
+        f += sign_of_side[side] * Vec3Blocks::at_slot(list.force_b.data.data(), slot);
+        t += Vec3Blocks::at_slot(torque_of_side[side], slot);
       }
     }
     particles_.force[i] = f;
@@ -256,7 +259,7 @@ void Simulation::measure_energy() {
 
 std::size_t Simulation::active_contacts() const {
   std::size_t n = 0;
-  for (const auto& h : candidates_.history) n += h.state == InteractionState::contact;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) n += candidates_.state(k) == InteractionState::contact;
   return n;
 }
 
@@ -265,7 +268,7 @@ double Simulation::elastic_energy() const {
   for (const InteractionList* list : {&links_, &candidates_})
     for (std::size_t k = 0; k < list->size(); ++k) {
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e += interaction_elastic_energy(d, list->constants[k], settings_, list->history[k]);
+      e += interaction_elastic_energy(d, list->constants(k), settings_, list->history(k));
     }
   return e;
 }
@@ -280,7 +283,7 @@ Vec3 Simulation::group_force(std::uint8_t group) const {
 std::vector<double> Simulation::particle_damage() const {
   std::vector<double> broken(particles_.size(), 0.0), total(particles_.size(), 0.0);
   for (std::size_t k = 0; k < links_.size(); ++k) {
-    const double b = links_.history[k].state == InteractionState::broken ? 1.0 : 0.0;
+    const double b = links_.state(k) == InteractionState::broken ? 1.0 : 0.0;
     for (std::uint32_t i : {links_.a[k], links_.b[k]}) {
       broken[i] += b;
       total[i] += 1;

@@ -95,7 +95,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
     const unsigned to_scalar = evaluate_cohesive_lanes(lanes.list, j * kLanes, lanes.particles, s, kDt);
     for (int i = 0; i < kLanes; ++i) {
       const std::size_t k = j * kLanes + i;
-      const InteractionState before = start.list.history[k].state;
+      const InteractionState before = start.list.state(k);
       LawEvents events;
       evaluate_scalar_law(scalar.list, k, scalar.particles, s, kDt, events);
       scalar_events.tensile += events.tensile;
@@ -107,7 +107,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
         ++left;
         evaluate_scalar_law(lanes.list, k, lanes.particles, s, kDt, lane_events);
       }
-      const InteractionHistory &x = lanes.list.history[k], &y = scalar.list.history[k];
+      const InteractionHistory x = lanes.list.history(k), y = scalar.list.history(k);
       const std::string at = " of link " + std::to_string(k);
       EXPECT_EQ(x.state, y.state) << at;
       EXPECT_EQ(x.failure, y.failure) << at;
@@ -119,7 +119,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(lanes.list.force_b[k], scalar.list.force_b[k], "force" + at));
       EXPECT_TRUE(same(lanes.list.torque_a[k], scalar.list.torque_a[k], "torque on a" + at));
       EXPECT_TRUE(same(lanes.list.torque_b[k], scalar.list.torque_b[k], "torque on b" + at));
-      const InteractionConstants& con = start.list.constants[k];  // |Mr| = Mplas after a yield
+      const InteractionConstants con = start.list.constants(k);  // |Mr| = Mplas after a yield
       const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
@@ -139,11 +139,11 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
 TEST(LawBlocks, HoldingLinksStayInTheLanes) {
   Links links = random_links(8 * 50, 3);
   for (std::size_t k = 0; k < links.list.size(); ++k) {
-    InteractionHistory& h = links.list.history[k];
-    h = InteractionHistory{};
+    InteractionHistory h;
     h.state = InteractionState::intact;
+    links.list.set_history(k, h);
     const Vec3 xa = links.particles.position[2 * k], xb = links.particles.position[2 * k + 1];
-    links.particles.position[2 * k + 1] = xa + links.list.constants[k].initial_distance * ((xb - xa) / norm(xb - xa));
+    links.particles.position[2 * k + 1] = xa + links.list.constants(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
   for (std::size_t j = 0; j < law_blocks(links.list.size()); ++j)
