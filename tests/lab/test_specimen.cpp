@@ -1,10 +1,11 @@
-// Specimens of other shapes than a box go through the same mesh -> packing -> links chain with the
-// same guarantees: every sphere inside the solid, none in an opening, Z on target.
+// Specimens go through the same mesh -> packing -> links chain with the same guarantees: every
+// sphere inside the solid, none in an opening, Z on target, an isotropic fabric (the paper's Fig. 7).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "assembly/fabric.hpp"
 #include "lab/specimen.hpp"
 
 namespace cdem {
@@ -15,6 +16,28 @@ double tolerance(const Assembly& a) {
   double r_min = a.spheres.radius.front();
   for (double r : a.spheres.radius) r_min = std::min(r_min, r);
   return 1e-4 * r_min;
+}
+
+// The fabric tensor's eigenvalues within 5 % of 1/3 (the issue "Specimens").
+void expect_isotropic(const Assembly& a) {
+  for (double e : fabric_eigenvalues(a)) EXPECT_NEAR(e, 1.0 / 3, 0.05 / 3);
+}
+
+// The paper's reference box as the examples build it (structured mesh, densified to 0.615).
+TEST(LabSpecimen, ReferenceBoxHasTheIssuesFigures) {
+  Case c;  // the defaults: the 0.45 x 0.20 x 0.20 m box, 4 tets per width, platens of 0.025 m
+  c.specimen.target_compactness = 0.615;
+  const Assembly a = build_specimen(c).assembly;
+  EXPECT_NEAR(static_cast<double>(a.spheres.size()), 8630, 0.10 * 8630);  // 8 952 measured
+  EXPECT_NEAR(a.coordination, 12, 0.05);
+  EXPECT_GE(a.compactness, 0.60);
+  expect_isotropic(a);  // 0.328-0.339 measured
+  const double tol = tolerance(a);
+  for (std::size_t i = 0; i < a.spheres.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(a.spheres.centre[i][k] - a.spheres.radius[i], -tol) << i;
+      ASSERT_LE(a.spheres.centre[i][k] + a.spheres.radius[i], c.specimen.size[k] + tol) << i;
+    }
 }
 
 TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
@@ -36,6 +59,7 @@ TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
     ASSERT_LE(p.x + r, 0.12 + tol) << i;
   }
   EXPECT_NEAR(a.coordination, 12, 0.05);
+  expect_isotropic(a);
   EXPECT_GE(a.compactness, 0.58);  // of the faceted volume; 0.626 at 4 tets per diameter on 0.16 m
   // The faceted volume is below the round one: about 5 % at 3 tets per diameter.
   EXPECT_LT(a.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12);
@@ -70,6 +94,7 @@ void expect_inside_holed_plate(const Assembly& a) {
     ASSERT_GE(from_axis - r, hole - facet_depth - tol) << "sphere " << i << " reaches into the opening";
   }
   EXPECT_NEAR(a.coordination, 12, 0.05);
+  expect_isotropic(a);
 }
 
 TEST(LabSpecimen, HoledPlateLeavesItsOpeningEmpty) {
