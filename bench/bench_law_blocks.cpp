@@ -52,7 +52,7 @@ void LawPhase(benchmark::State& state) {
   for (auto _ : state) {
     if (++pass % 256 == 0) reverse_motion(w);
     if constexpr (blocks) {
-      for (std::size_t j = 0; j < law_blocks(w.links.size()); ++j)
+      for (std::size_t j = 0; j < link_blocks(w.links.size()); ++j)
         evaluate_law_block(w.links, j, w.particles, w.settings, w.dt, events);
     } else {
       for (std::size_t k = 0; k < w.links.size(); ++k)

@@ -32,8 +32,6 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   if (was_apart && h.state == InteractionState::contact) ++events.created;
 }
 
-std::size_t law_blocks(std::size_t m) { return link_blocks(m); }
-
 void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p, const LawSettings& s, double dt,
                         LawEvents& events) {
   const std::size_t k0 = j * kLanes;

@@ -18,10 +18,7 @@ struct LawEvents {
   std::uint64_t created = 0;             // contacts created
 };
 
-// The number of blocks of a list of m interactions (the last one may be partial).
-std::size_t law_blocks(std::size_t m);
-
-// Evaluates block j of `list` at the particles' state (positions at t, mid-step velocities of the
+// Evaluates block j (of link_blocks(list.size())) of `list` at the particles' state (positions at t, mid-step velocities of the
 // step dt that led there): histories updated, actions of each interaction stored.
 void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p, const LawSettings& s, double dt,
                         LawEvents& events);

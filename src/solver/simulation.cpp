@@ -158,7 +158,7 @@ void Simulation::rebuild_candidates() {
 void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear,
                           std::uint64_t& created) {
   const long m = static_cast<long>(list.size());
-  const long blocks = static_cast<long>(law_blocks(list.size()));
+  const long blocks = static_cast<long>(link_blocks(list.size()));
   const double dt = dt_previous_;
   std::uint64_t n_tensile = 0, n_shear = 0, n_created = 0;
 #pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) if (m > options_.min_parallel_items)

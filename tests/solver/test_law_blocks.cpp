@@ -91,7 +91,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
   Links lanes = start, scalar = start;
   LawEvents lane_events, scalar_events;
   std::size_t left = 0, yielding = 0, damaged_after = 0;
-  for (std::size_t j = 0; j < law_blocks(start.list.size()); ++j) {
+  for (std::size_t j = 0; j < link_blocks(start.list.size()); ++j) {
     const unsigned to_scalar = evaluate_cohesive_lanes(lanes.list, j * kLanes, lanes.particles, s, kDt);
     for (int i = 0; i < kLanes; ++i) {
       const std::size_t k = j * kLanes + i;
@@ -146,7 +146,7 @@ TEST(LawBlocks, HoldingLinksStayInTheLanes) {
     links.particles.position[2 * k + 1] = xa + links.list.constants(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
-  for (std::size_t j = 0; j < law_blocks(links.list.size()); ++j)
+  for (std::size_t j = 0; j < link_blocks(links.list.size()); ++j)
     EXPECT_EQ(evaluate_cohesive_lanes(links.list, j * kLanes, links.particles, s, kDt), 0u) << "block " << j;
 }
 
