@@ -29,7 +29,7 @@ void add_bench_command(CLI::App& app) {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
     const Assembly a = build_specimen(c).assembly;
-    Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression);
+    Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression));
     sim.run(static_cast<std::uint64_t>(opt->warmup));
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(static_cast<std::uint64_t>(opt->steps));

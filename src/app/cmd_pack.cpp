@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -31,15 +32,19 @@ void add_pack_command(CLI::App& app) {
     ensure_directory(opt->out_dir);
     const Assembly& a = b.assembly;
     std::vector<double> radius = a.spheres.radius, group(a.group.begin(), a.group.end());
+    std::vector<double> depth = a.surface_distance, degree(a.spheres.size(), 0.0);
+    for (double& d : depth) d = std::isfinite(d) ? d : -1.0;  // -1: deeper than the computed reach
+    for (const auto& l : a.links) degree[l[0]] += 1, degree[l[1]] += 1;
     VtuFields fields;
-    fields.scalars = {{"radius", &radius}, {"group", &group}};
+    fields.scalars = {{"radius", &radius}, {"group", &group}, {"surface_distance", &depth}, {"links", &degree}};
     write_file_atomically(opt->out_dir + "/packing.csv", packing_csv(a.spheres));
     write_file_atomically(opt->out_dir + "/packing.vtu", particles_vtu(a.spheres.centre, fields, a.links));
     const auto report = specimen_json(b);
     write_file_atomically(opt->out_dir + "/packing_report.json", report.dump(2) + "\n");
-    fmt::print("pack: {} DEs, mean radius {:.4g} m, compactness {:.4f}, lambda {:.4f}, Z {:.3f} (interior {:.3f}) "
-               "-> {}/\n", a.spheres.size(), report["radius_mean"].get<double>(), a.compactness, a.lambda,
-               a.coordination, a.coordination_interior, opt->out_dir);
+    fmt::print("pack: {} DEs, mean radius {:.4g} m, compactness {:.4f}, lambda {:.4f} (set on the {} count), Z {:.3f} "
+               "(interior {:.3f}, {} DEs) -> {}/\n", a.spheres.size(), report["radius_mean"].get<double>(), a.compactness,
+               a.lambda, to_string(a.coordination_over), a.coordination, a.coordination_interior, a.interior_particles,
+               opt->out_dir);
   });
 }
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "lab/test_outputs.hpp"
+
 namespace cdem {
 
 using Clock = std::chrono::steady_clock;
@@ -39,10 +41,7 @@ void ProgressReporter::row(const UniaxialTest& test, const CurveRow& row) {
 
 void print_test_end(const std::string& name, const TestResult& r, const PhaseTimes& t, const RunTimer& timer,
                     bool quiet) {
-  if (!r.quasi_static)
-    fmt::print(stderr, "{}: warning: not quasi-static before the peak: largest Ek/Ee {:.3g} (limit 1e-3), largest "
-                       "platen reaction difference {:.3g} % (limit 2 %); lower test.strain_rate\n",
-               name, r.max_kinetic_ratio, 100 * r.max_reaction_difference);
+  if (!r.quasi_static) fmt::print(stderr, "{}: warning: {}\n", name, quasi_static_warning(r));
   if (quiet) return;
   const double total = timer.total();
   const double solver = t.detection + t.laws + t.gather + t.integration;

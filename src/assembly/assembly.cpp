@@ -29,11 +29,14 @@ Bounds sphere_bounds(const SpherePacking& s) {
   return b;
 }
 
-// Smallest lambda whose link count reaches the target, by bisection on the sorted D/(Ra+Rb).
-double find_lambda(const std::vector<double>& sorted_ratio, std::size_t n_spheres, double target_z) {
+// Smallest lambda whose counted coordination reaches the target, by bisection. `weight[k]` is what
+// the k-th pair in the order of D/(Ra+Rb) adds to the count's link ends (2 for all DEs; the number
+// of its two DEs that are interior for the interior count), and `counted` the DEs counted.
+double find_lambda(const std::vector<double>& sorted_ratio, const std::vector<double>& weight_sum, double counted,
+                   double target_z) {
   auto z_at = [&](double lambda) {
     const auto count = std::upper_bound(sorted_ratio.begin(), sorted_ratio.end(), lambda) - sorted_ratio.begin();
-    return 2.0 * static_cast<double>(count) / static_cast<double>(n_spheres);
+    return weight_sum[static_cast<std::size_t>(count)] / counted;
   };
   double lo = 0, hi = max_lambda;
   for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
@@ -41,6 +44,38 @@ double find_lambda(const std::vector<double>& sorted_ratio, std::size_t n_sphere
     (z_at(mid) >= target_z ? hi : lo) = mid;
   }
   return hi;
+}
+
+// Distance from each centre to the nearest face of the box [lo, hi].
+std::vector<double> box_surface_distance(const SpherePacking& s, const Bounds& b) {
+  std::vector<double> d(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double m = INFINITY;
+    for (int k = 0; k < 3; ++k) m = std::min({m, s.centre[i][k] - b.lo[k], b.hi[k] - s.centre[i][k]});
+    d[i] = std::max(0.0, m);
+  }
+  return d;
+}
+
+// Bands of half a mean radius out to twice the interior depth, then everything deeper.
+std::vector<CoordinationBand> coordination_profile(const std::vector<double>& distance, const std::vector<int>& degree,
+                                                   double r_mean, double interior_reach) {
+  const double width = 0.5 * r_mean;
+  const int n_bands = std::max(1, static_cast<int>(std::ceil(2 * interior_reach / width)));
+  std::vector<CoordinationBand> bands(n_bands + 1);
+  std::vector<double> links(bands.size(), 0);
+  for (int k = 0; k <= n_bands; ++k) {
+    bands[k].from = k * width;
+    bands[k].to = k < n_bands ? (k + 1) * width : INFINITY;
+  }
+  for (std::size_t i = 0; i < distance.size(); ++i) {
+    const int k = distance[i] >= n_bands * width ? n_bands : static_cast<int>(distance[i] / width);
+    ++bands[k].particles;
+    links[k] += degree[i];
+  }
+  for (std::size_t k = 0; k < bands.size(); ++k)
+    bands[k].coordination = bands[k].particles > 0 ? links[k] / static_cast<double>(bands[k].particles) : 0.0;
+  return bands;
 }
 
 // Interleaves the low 21 bits of x, y, z (a Morton code).
@@ -105,14 +140,48 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
                                    "remove the duplicate", out.source_index[candidates[k].a],
                                    out.source_index[candidates[k].b], candidates[k].distance));
   }
-  std::vector<double> sorted_ratio = ratio;
-  std::sort(sorted_ratio.begin(), sorted_ratio.end());
-  if (2.0 * static_cast<double>(sorted_ratio.size()) / static_cast<double>(n) < options.coordination)
+
+  // Surface distances, in the new numbering.
+  if (!options.surface_distance.empty() && options.surface_distance.size() != n)
+    throw InputError(fmt::format("assembly: surface_distance has {} values for {} spheres",
+                                 options.surface_distance.size(), n));
+  if (options.surface_distance.empty()) {
+    out.surface_distance = box_surface_distance(packing, b);
+  } else {
+    out.surface_distance.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out.surface_distance[i] = options.surface_distance[out.source_index[i]];
+  }
+  double r_max = 0, r_sum = 0;
+  for (double r : packing.radius) r_max = std::max(r_max, r), r_sum += r;
+  const double interior_reach = options.interior_depth * r_max;
+  out.near_surface.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.near_surface[i] = !(out.surface_distance[i] > interior_reach);
+  out.interior_particles = static_cast<std::size_t>(std::count(out.near_surface.begin(), out.near_surface.end(), false));
+
+  // lambda on the chosen count: the pairs in the order of D/(Ra+Rb), each adding its counted ends.
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return ratio[i] < ratio[j]; });
+  const bool over_all = options.coordination_over == CoordinationCount::all;
+  std::vector<double> sorted_ratio(order.size()), weight_sum(order.size() + 1, 0.0);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const SpherePair& p = candidates[order[k]];
+    sorted_ratio[k] = ratio[order[k]];
+    const double w = over_all ? 2.0 : double(!out.near_surface[p.a]) + double(!out.near_surface[p.b]);
+    weight_sum[k + 1] = weight_sum[k] + w;
+  }
+  const double counted = over_all ? static_cast<double>(n) : static_cast<double>(out.interior_particles);
+  if (counted == 0)
+    throw InputError(fmt::format("specimen.coordination_over = interior: no DE of the packing lies deeper than {:.3g} m "
+                                 "(2 rmax) from the surface; use coordination_over: all for so thin a specimen",
+                                 interior_reach));
+  if (weight_sum.back() / counted < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
-                                 "reaches Z = {:.2f}); lower it or use a denser packing",
-                                 options.coordination, max_lambda, 2.0 * sorted_ratio.size() / n));
+                                 "reaches Z = {:.2f} over the {} DEs); lower it or use a denser packing",
+                                 options.coordination, max_lambda, weight_sum.back() / counted, to_string(options.coordination_over)));
   // lambda >= 1 (MODEL.md 1.2): overlapping pairs are always linked, so that no contact starts prestressed.
-  out.lambda = std::max(1.0, find_lambda(sorted_ratio, n, options.coordination));
+  out.lambda = std::max(1.0, find_lambda(sorted_ratio, weight_sum, counted, options.coordination));
+  out.coordination_over = options.coordination_over;
 
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (ratio[k] > out.lambda) continue;
@@ -124,36 +193,26 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
 
   out.box_min = b.lo;
   out.box_max = b.hi;
-  double solid = 0, r_max = 0;
-  for (double r : packing.radius) {
-    solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    r_max = std::max(r_max, r);
-  }
+  double solid = 0;
+  for (double r : packing.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   out.specimen_volume = options.specimen_volume > 0 ? options.specimen_volume : out.volume();
   out.compactness = solid / out.specimen_volume;
-  if (!options.near_surface.empty() && options.near_surface.size() != n)
-    throw InputError(fmt::format("assembly: near_surface has {} flags for {} spheres", options.near_surface.size(), n));
 
-  // Interior: surface DEs lack neighbours, so they are left out of coordination_interior.
   std::vector<int> degree(n, 0);
   for (const auto& l : out.links) ++degree[l[0]], ++degree[l[1]];
-  double interior_links = 0, interior_count = 0;
+  double interior_links = 0;
   out.group.assign(n, specimen_group);
-  out.near_surface.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
+    if (!out.near_surface[i]) interior_links += degree[i];
     const Vec3& c = packing.centre[i];
-    bool interior = true;
-    if (!options.near_surface.empty())
-      interior = !options.near_surface[out.source_index[i]];
-    else
-      for (int k = 0; k < 3; ++k) interior = interior && c[k] - b.lo[k] > 2 * r_max && b.hi[k] - c[k] > 2 * r_max;
-    out.near_surface[i] = !interior;
-    if (interior) interior_links += degree[i], interior_count += 1;
     if (c.x < b.lo.x + options.platen_thickness) out.group[i] = platen_low_x;
     else if (c.x > b.hi.x - options.platen_thickness) out.group[i] = platen_high_x;
   }
-  out.coordination_interior = interior_count > 0 ? interior_links / interior_count : 0.0;
+  out.coordination_interior = out.interior_particles > 0 ? interior_links / static_cast<double>(out.interior_particles) : 0.0;
+  out.coordination_profile = coordination_profile(out.surface_distance, degree, r_sum / static_cast<double>(n), interior_reach);
   return out;
 }
+
+const char* to_string(CoordinationCount c) { return c == CoordinationCount::all ? "all" : "interior"; }
 
 }  // namespace cdem

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "laws/interaction.hpp"
@@ -12,12 +13,28 @@
 
 namespace cdem {
 
+// Which DEs the target coordination counts. Surface DEs lack the neighbours beyond the surface: a
+// count over every DE drives lambda up until the interior carries about 14 links (docs/model.md).
+enum class CoordinationCount : std::uint8_t {
+  interior,  // Z over the DEs whose centre is more than interior_depth from the surface (the default)
+  all,       // Z = 2 N_links / N_DE over every DE
+};
+
 struct AssemblyOptions {
-  double coordination = 12;        // target Z = 2 N_links / N_DE, every DE counted (CHOICE of MODEL.md)
+  double coordination = 12;         // target mean number of links per counted DE (sets lambda)
+  CoordinationCount coordination_over = CoordinationCount::interior;
+  double interior_depth = 2;        // in units of the largest radius: interior DEs lie deeper than this
   double platen_thickness = 0.025;  // m: DEs whose centre lies within this of an x end
   double specimen_volume = 0;       // m^3, for the compactness; 0: the spheres' bounding box
-  std::vector<bool> near_surface;   // DEs left out of coordination_interior; empty: those within
-                                    // 2 rmax of a face of the bounding box
+  std::vector<double> surface_distance;  // m, from each DE's centre (input order) to the specimen's
+                                         // surface; empty: to the faces of the spheres' bounding box
+};
+
+// Mean coordination of the DEs whose centre lies at a distance in [from, to) of the surface.
+struct CoordinationBand {
+  double from = 0, to = 0;  // m
+  std::size_t particles = 0;
+  double coordination = 0;  // mean links per DE of the band (0 when empty)
 };
 
 enum PlatenGroup : std::uint8_t { specimen_group = 0, platen_low_x = 1, platen_high_x = 2 };
@@ -29,17 +46,24 @@ struct Assembly {
   std::vector<InteractionConstants> constants;       // one per link
   std::vector<std::uint8_t> group;                   // PlatenGroup of each DE
   double lambda = 1;                                 // interaction coefficient reached (>= 1)
+  CoordinationCount coordination_over = CoordinationCount::interior;  // the count lambda was set on
   double coordination = 0;                           // 2 N_links / N_DE, all DEs
-  double coordination_interior = 0;                  // mean links of DEs away from the bounding box faces
+  double coordination_interior = 0;                  // mean links of the interior DEs
+  std::size_t interior_particles = 0;                // DEs deeper than interior_depth
+  std::vector<CoordinationBand> coordination_profile;  // bands of distance to the surface, outward in
   Vec3 box_min, box_max;                             // bounding box of the spheres (surfaces included)
   double specimen_volume = 0;                        // m^3 (the mesh's, or the bounding box's)
   double compactness = 0;                            // solid volume / specimen volume
-  std::vector<bool> near_surface;                    // DEs within 2 rmax of the surface (left out of interior measures)
+  std::vector<double> surface_distance;              // m, from each DE's centre to the surface
+  std::vector<bool> near_surface;                    // DEs within interior_depth of the surface (left
+                                                     // out of the interior count and the strain fit)
   double volume() const;
 };
 
-// Throws InputError when the packing is empty, has a non-positive radius, or cannot reach the
-// coordination with lambda <= 3.
+// Throws InputError when the packing is empty, has a non-positive radius, has no interior DE to
+// count, or cannot reach the coordination with lambda <= 3.
 Assembly assemble(const SpherePacking& packing, const Material& material, const AssemblyOptions& options);
+
+const char* to_string(CoordinationCount c);  // "interior" | "all"
 
 }  // namespace cdem

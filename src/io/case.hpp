@@ -22,9 +22,11 @@ struct SpecimenConfig {
   std::optional<double> element_size;           // m; overrides tets_per_width when given
   std::string box_mesh = "structured";          // box: structured (a grid of cells of six tets) | unstructured
   double radius_ratio = 3;                      // rmax / rmin
-  double target_compactness = 0;                // densification stops at this DE volume / specimen volume (0: none)
+  double target_compactness = 0.615;            // densification stops at this DE volume / specimen volume (0: none);
+                                                // 0.615 gives the paper's reference prism (about 8 600 DEs at 0.60)
   double platen_thickness = 0.025;              // m, DEs within this distance of each x end
-  double coordination = 12;                     // target mean number of links per DE
+  double coordination = 12;                     // target mean number of links per counted DE
+  std::string coordination_over = "interior";   // interior (DEs deeper than 2 rmax from the surface) | all
   std::uint64_t seed = 1;
 };
 
@@ -32,6 +34,8 @@ struct TestConfig {
   std::vector<std::string> types{"compression"};  // compression | tension | elastic, run in this order
   double strain_rate = 0.05;                      // 1/s, platens at +-rate*L/2
   std::optional<double> strain_rate_tension;      // 1/s, the tension test's rate when it differs
+  std::optional<double> strain_rate_elastic;      // 1/s, the elastic test's; default: slow enough for Ek/Ee <= 1e-3
+                                                  // over its fit window (lab/uniaxial_setup.hpp)
   double ramp_strain = 1.0e-5;                    // platen speed ramped from 0 over this axial strain
   bool initial_velocity_field = true;             // start the DEs on the linear velocity profile (as YADE setSpeeds)
   std::string platen_lateral = "free";            // free (lubricated) | fixed (lateral translation and rotation held)

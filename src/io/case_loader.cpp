@@ -39,6 +39,7 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   m.get("target_compactness", s.target_compactness, Range::in("[)", 0, 1));
   m.get("platen_thickness", s.platen_thickness, Range::ge(0));
   m.get("coordination", s.coordination, Range::gt(0));
+  m.get("coordination_over", s.coordination_over, {"interior", "all"});
   m.get("seed", s.seed);
   m.done();
 
@@ -58,6 +59,7 @@ TestConfig read_test(yaml::Map m) {
   m.get("type", t.types, {"compression", "tension", "elastic"});
   m.get("strain_rate", t.strain_rate, Range::gt(0));
   m.get("strain_rate_tension", t.strain_rate_tension, Range::gt(0));
+  m.get("strain_rate_elastic", t.strain_rate_elastic, Range::gt(0));
   m.get("ramp_strain", t.ramp_strain, Range::ge(0));
   m.get("initial_velocity_field", t.initial_velocity_field);
   m.get("platen_lateral", t.platen_lateral, {"free", "fixed"});

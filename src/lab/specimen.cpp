@@ -19,6 +19,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 AssemblyOptions assembly_options(const SpecimenConfig& s) {
   AssemblyOptions o;
   o.coordination = s.coordination;
+  o.coordination_over = s.coordination_over == "all" ? CoordinationCount::all : CoordinationCount::interior;
   o.platen_thickness = s.platen_thickness;
   return o;
 }
@@ -35,7 +36,7 @@ SpecimenBuild build_specimen(const Case& c) {
     MeshedPacking m = pack_meshed_specimen(c.specimen, b.seconds);
     packing = std::move(m.packing);
     options.specimen_volume = m.volume;
-    options.near_surface = std::move(m.near_surface);
+    options.surface_distance = std::move(m.surface_distance);
     b.packing_stages = std::move(m.stats.stages);
   }
   t0 = Clock::now();

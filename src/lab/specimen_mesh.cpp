@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/pair_search.hpp"
 #include "geometry/mesh_topology.hpp"
@@ -12,9 +13,9 @@
 namespace cdem {
 namespace {
 
-// Spheres whose centre lies within 2 rmax of a boundary triangle: surface DEs, whose links are cut
-// by the boundary.
-std::vector<bool> spheres_near_boundary(const SpherePacking& p, const TetMesh& mesh) {
+// Distance from each sphere centre to the nearest boundary triangle, computed out to `reach`
+// (infinity beyond: a DE that deep is interior for every measure).
+std::vector<double> distance_to_boundary(const SpherePacking& p, const TetMesh& mesh, double reach) {
   const auto faces = boundary_faces(mesh);
   std::vector<Vec3> centroid(faces.size());
   double face_reach = 0;
@@ -23,17 +24,14 @@ std::vector<bool> spheres_near_boundary(const SpherePacking& p, const TetMesh& m
     centroid[f] = (mesh.nodes[v[0]] + mesh.nodes[v[1]] + mesh.nodes[v[2]]) / 3.0;
     for (int k = 0; k < 3; ++k) face_reach = std::max(face_reach, norm(mesh.nodes[v[k]] - centroid[f]));
   }
-  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
-  const std::vector<double> reach(p.size(), 2 * r_max + face_reach);
-  const auto near = points_within(centroid, p.centre, reach);
-  std::vector<bool> out(p.size(), false);
+  const std::vector<double> reach_of(p.size(), reach + face_reach);
+  const auto near = points_within(centroid, p.centre, reach_of);
+  std::vector<double> out(p.size(), INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t f : near[i]) {
       const auto& v = faces[f].nodes;
-      if (point_triangle_distance(p.centre[i], mesh.nodes[v[0]], mesh.nodes[v[1]], mesh.nodes[v[2]]) < 2 * r_max) {
-        out[i] = true;
-        break;
-      }
+      const double d = point_triangle_distance(p.centre[i], mesh.nodes[v[0]], mesh.nodes[v[1]], mesh.nodes[v[2]]);
+      if (d <= reach) out[i] = std::min(out[i], d);
     }
   return out;
 }
@@ -53,7 +51,8 @@ MeshedPacking pack_meshed_specimen(const SpecimenConfig& s, std::vector<std::pai
   for (const PackingStage& stage : out.stats.stages) seconds.emplace_back("packing_" + stage.name, stage.seconds);
   out.volume = total_volume(mesh);
   t0 = std::chrono::steady_clock::now();
-  out.near_surface = spheres_near_boundary(out.packing, mesh);
+  // The coordination profile reaches twice the interior depth (2 rmax): a little beyond is enough.
+  out.surface_distance = distance_to_boundary(out.packing, mesh, 5 * out.stats.rmax);
   seconds.emplace_back("surface", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return out;
 }

@@ -13,7 +13,7 @@ namespace cdem {
 struct MeshedPacking {
   SpherePacking packing;
   double volume = 0;               // of the meshed domain, m^3
-  std::vector<bool> near_surface;  // spheres within 2 rmax of the boundary
+  std::vector<double> surface_distance;  // m, from each centre to the boundary (infinity beyond 5 rmax)
   PackingStats stats;              // count, compactness and time after each stage
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "assembly/fabric.hpp"
 #include "io/atomic_file.hpp"
 #include "io/vtk_writer.hpp"
@@ -47,6 +49,15 @@ void write_snapshot(const std::string& dir, UniaxialTest& test) {
   write_file_atomically(dir + "/damage.pvd", pvd_collection(test.snapshots()));
 }
 
+std::string quasi_static_warning(const TestResult& r) {
+  const char* key = r.kind == TestKind::elastic ? "test.strain_rate_elastic"
+                    : r.kind == TestKind::tension ? "test.strain_rate_tension"
+                                                  : "test.strain_rate";
+  return fmt::format("not quasi-static over the {}: largest Ek/Ee {:.3g} (limit 1e-3), largest platen reaction "
+                     "difference {:.3g} % (limit 2 %); lower {} (it was {:g} /s)",
+                     r.quasi_static_window, r.max_kinetic_ratio, 100 * r.max_reaction_difference, key, r.strain_rate);
+}
+
 nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
   nlohmann::ordered_json j;
   j["young_modulus"] = r.young_modulus;
@@ -65,7 +76,8 @@ nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
   j["contacts_created"] = r.contacts_created;
   j["quasi_static"] = {{"ok", r.quasi_static}, {"max_kinetic_to_elastic", r.max_kinetic_ratio},
                        {"max_platen_reaction_difference", r.max_reaction_difference},
-                       {"window", "pre-peak rows with stress >= 0.5 peak"}};
+                       {"window", r.quasi_static_window}};
+  if (!r.quasi_static) j["quasi_static"]["warning"] = quasi_static_warning(r);
   j["strain_rate"] = r.strain_rate;
   j["time_step"] = r.time_step;
   j["simulated_time"] = r.simulated_time;
@@ -82,6 +94,15 @@ nlohmann::ordered_json specimen_json(const SpecimenBuild& b) {
   j["n_links"] = a.links.size();
   j["coordination"] = a.coordination;
   j["coordination_interior"] = a.coordination_interior;
+  j["coordination_over"] = to_string(a.coordination_over);
+  j["interior_particles"] = a.interior_particles;
+  nlohmann::ordered_json profile = nlohmann::ordered_json::array();
+  for (const CoordinationBand& band : a.coordination_profile)
+    profile.push_back({{"distance_from", band.from},
+                       {"distance_to", std::isfinite(band.to) ? nlohmann::ordered_json(band.to) : nlohmann::ordered_json()},
+                       {"n_particles", band.particles},
+                       {"coordination", band.coordination}});
+  j["coordination_profile"] = profile;
   j["lambda"] = a.lambda;
   j["compactness"] = a.compactness;
   j["specimen_volume"] = a.specimen_volume;

@@ -19,7 +19,11 @@ std::string monitor_csv(const std::vector<CurveRow>& curve);
 // Writes DIR/damage_NNNN.vtu (radius, displacement, velocity, damage, group) and rewrites DIR/damage.pvd.
 void write_snapshot(const std::string& dir, UniaxialTest& test);
 
-// The object of one test in summary.json (DESIGN.md) and its extras.
+// "not quasi-static over ...: largest Ek/Ee ..., lower test.strain_rate... (it was ...)".
+std::string quasi_static_warning(const TestResult& r);
+
+// The object of one test in summary.json (DESIGN.md) and its extras; quasi_static.warning when
+// the test failed its quasi-static indicators.
 nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds);
 
 // The `specimen` object of summary.json, also packing_report.json of `cdem pack`.

@@ -3,14 +3,28 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/error.hpp"
 
 namespace cdem {
 
-double strain_rate(const TestConfig& t, LoadDirection direction) {
-  return direction == LoadDirection::tension && t.strain_rate_tension ? *t.strain_rate_tension : t.strain_rate;
+double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio) {
+  const double strain = c.test.elastic_window[0] * c.test.elastic_max_strain;
+  return strain * std::sqrt(6 * c.material.young_modulus * kinetic_ratio / c.material.density) / net_length;
+}
+
+double strain_rate(const Case& c, const Assembly& a, TestKind kind) {
+  const TestConfig& t = c.test;
+  switch (kind) {
+    case TestKind::compression: return t.strain_rate;
+    case TestKind::tension: return t.strain_rate_tension.value_or(t.strain_rate);
+    case TestKind::elastic:
+      return t.strain_rate_elastic ? *t.strain_rate_elastic
+                                   : quasi_static_elastic_rate(c, uniaxial_geometry(a, c.specimen.platen_thickness).net_length);
+  }
+  return t.strain_rate;
 }
 
 UniaxialGeometry uniaxial_geometry(const Assembly& a, double platen_thickness) {
@@ -29,7 +43,7 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
   return o;
 }
 
-Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirection direction) {
+Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirection direction, double strain_rate) {
   const double length = a.box_max.x - a.box_min.x;
   const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
   const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
@@ -45,7 +59,7 @@ Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirect
   intact.state = InteractionState::intact;
   for (std::size_t k = 0; k < a.links.size(); ++k) links.add(a.links[k][0], a.links[k][1], a.constants[k], intact);
 
-  const double speed = 0.5 * strain_rate(c.test, direction) * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
+  const double speed = 0.5 * strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
   const double sign = direction == LoadDirection::compression ? 1.0 : -1.0;
   VelocityGroup low, high;
   low.velocity = {sign * speed, 0, 0};

@@ -8,6 +8,11 @@ namespace cdem {
 
 enum class LoadDirection { compression, tension };
 
+enum class TestKind { compression, tension, elastic };
+inline LoadDirection direction_of(TestKind kind) {
+  return kind == TestKind::tension ? LoadDirection::tension : LoadDirection::compression;
+}
+
 struct UniaxialGeometry {
   double net_length;  // between the inner faces of the platen layers, m
   double area;        // cross-section normal to x, m^2
@@ -15,13 +20,21 @@ struct UniaxialGeometry {
 
 UniaxialGeometry uniaxial_geometry(const Assembly& assembly, double platen_thickness);
 
-// The test's strain rate (1/s): test.strain_rate, or test.strain_rate_tension for tension when given.
-double strain_rate(const TestConfig& test, LoadDirection direction);
+// The test's strain rate (1/s): test.strain_rate; test.strain_rate_tension for tension when given;
+// test.strain_rate_elastic for the elastic test when given, else quasi_static_elastic_rate.
+double strain_rate(const Case& c, const Assembly& assembly, TestKind kind);
+
+// The elastic test's default rate: the kinetic energy of the imposed straining, rho rate^2 L^3 A / 24
+// (the linear velocity field over the net length L), stays below `kinetic_ratio` x the elastic energy
+// E eps^2 A L / 2 from the first strain of the fit window on (eps = window low x elastic_max_strain),
+// with a factor 2 to spare in energy: rate = eps sqrt(12 E kinetic_ratio / (2 rho L^2)).
+double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio = 1e-3);
 
 // The solver over the assembly: DE density = concrete density / compactness (MODEL.md 2), the
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
 // MODEL.md 2: a lubricated platen) or both held (test.platen_lateral: fixed).
-Simulation make_uniaxial_simulation(const Assembly& assembly, const Case& c, LoadDirection direction);
+Simulation make_uniaxial_simulation(const Assembly& assembly, const Case& c, LoadDirection direction,
+                                    double strain_rate);
 
 SolverOptions solver_options(const SolverConfig& config, const Assembly& assembly);
 

@@ -30,10 +30,6 @@ const char* to_string(TestKind kind) {
 
 namespace {
 
-LoadDirection direction_of(TestKind kind) {
-  return kind == TestKind::tension ? LoadDirection::tension : LoadDirection::compression;
-}
-
 double mean_radius(const Assembly& a) {
   const auto& r = a.spheres.radius;
   return std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
@@ -42,10 +38,10 @@ double mean_radius(const Assembly& a) {
 }  // namespace
 
 UniaxialTest::UniaxialTest(const Assembly& a, const Case& c, TestKind kind)
-    : sim_(make_uniaxial_simulation(a, c, direction_of(kind))),
+    : sim_(make_uniaxial_simulation(a, c, direction_of(kind), cdem::strain_rate(c, a, kind))),
       kind_(kind),
       geometry_(uniaxial_geometry(a, c.specimen.platen_thickness)),
-      rate_(cdem::strain_rate(c.test, direction_of(kind))),
+      rate_(cdem::strain_rate(c, a, kind)),
       ramp_time_(c.test.initial_velocity_field ? 0.0 : c.test.ramp_strain / rate_),
       max_strain_(kind == TestKind::elastic ? c.test.elastic_max_strain : c.test.max_strain),
       post_peak_ratio_(c.test.post_peak_stress_ratio),
@@ -167,17 +163,22 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
   r.fit_points = fit.points;
   r.young_modulus_platen = fit_elastic(strain, lateral, stress, elastic_window_[0], elastic_window_[1]).young_modulus;
 
+  // The quasi-static window: the pre-peak rows from limits.window x peak on; for the elastic test,
+  // whose last row is its peak, the rows of its fit window.
+  const bool elastic = kind_ == TestKind::elastic;
+  const double low = (elastic ? elastic_window_[0] : limits.window) * peak.stress;
+  const double high = elastic ? elastic_window_[1] * peak.stress : peak.stress;
   for (std::size_t k = 0; k < peak.index; ++k) {
     const CurveRow& row = curve_[k];
-    if (row.stress_axial < limits.window * peak.stress) continue;
+    if (row.stress_axial < low || row.stress_axial > high) continue;
     if (row.elastic_energy > 0) r.max_kinetic_ratio = std::max(r.max_kinetic_ratio, row.kinetic_energy / row.elastic_energy);
     const double mean = 0.5 * (row.reaction_low + row.reaction_high);
     r.max_reaction_difference = std::max(r.max_reaction_difference, std::abs(row.reaction_low - row.reaction_high) / mean);
   }
-  // In the elastic test the stress stays low, and the kinetic energy of the imposed straining itself
-  // (about rho rate^2 L^3 A / 24, not an inertial error) dominates Ek: only the reactions are checked.
-  const bool kinetic_ok = kind_ == TestKind::elastic || r.max_kinetic_ratio <= limits.kinetic_ratio;
-  r.quasi_static = kinetic_ok && r.max_reaction_difference <= limits.reaction_difference;
+  r.quasi_static_window = elastic ? fmt::format("rows of the fit window, stress in [{:g}, {:g}] x peak", elastic_window_[0],
+                                                elastic_window_[1])
+                                  : fmt::format("pre-peak rows with stress >= {:g} peak", limits.window);
+  r.quasi_static = r.max_kinetic_ratio <= limits.kinetic_ratio && r.max_reaction_difference <= limits.reaction_difference;
   r.broken_tensile = sim_.failures().tensile;
   r.broken_shear = sim_.failures().shear;
   r.links = sim_.links().size();

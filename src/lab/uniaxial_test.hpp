@@ -19,7 +19,6 @@
 
 namespace cdem {
 
-enum class TestKind { compression, tension, elastic };
 TestKind test_kind(const std::string& name);  // "compression" | "tension" | "elastic"
 const char* to_string(TestKind kind);
 
@@ -55,6 +54,7 @@ struct TestResult {
   std::uint64_t broken_tensile = 0, broken_shear = 0, links = 0, contacts_created = 0;
   double max_kinetic_ratio = 0, max_reaction_difference = 0;  // over the quasi-static window
   bool quasi_static = true;
+  std::string quasi_static_window;  // which rows the indicators cover
   std::uint64_t steps = 0;
   double time_step = 0, simulated_time = 0, strain_rate = 0;
   std::size_t strain_fit_particles = 0;

@@ -43,7 +43,11 @@ TEST(CliPack, WritesThePackingItsReportAndAParaViewFile) {
   double solid = 0;
   for (double rr : p.radius) solid += 4.0 / 3.0 * M_PI * rr * rr * rr;
   EXPECT_NEAR(report["compactness"].get<double>(), solid / (0.12 * 0.06 * 0.06), 1e-9);
-  EXPECT_NEAR(report["coordination"].get<double>(), 12.0, 0.05);
+  EXPECT_NEAR(report["coordination_interior"].get<double>(), 12.0, 0.05);
+  EXPECT_EQ(report["coordination_over"], "interior");
+  std::size_t in_bands = 0;
+  for (const auto& band : report["coordination_profile"]) in_bands += band["n_particles"].get<std::size_t>();
+  EXPECT_EQ(in_bands, p.size());
   for (double e : report["fabric_eigenvalues"]) EXPECT_GT(e, 0.0);
   const double tolerance = 1e-4 * *lo;  // the packing's overlap tolerance, 1e-4 rmin
   for (std::size_t i = 0; i < p.size(); ++i)  // every sphere inside the box

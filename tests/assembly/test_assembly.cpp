@@ -20,12 +20,77 @@ TEST(Assembly, ReachesTheTargetCoordinationWithinTolerance) {
   for (double z : {6.0, 10.0, 12.0}) {
     AssemblyOptions o;
     o.coordination = z;
+    o.coordination_over = CoordinationCount::all;
     const Assembly a = assemble(specimen, Material{}, o);
     EXPECT_NEAR(a.coordination, z, 0.05) << "target " << z;
     EXPECT_NEAR(2.0 * a.links.size() / a.spheres.size(), a.coordination, 1e-12);
     EXPECT_GE(a.lambda, 0.0);
     EXPECT_GT(a.coordination_interior, a.coordination);  // surface DEs have fewer neighbours
+    o.coordination_over = CoordinationCount::interior;
+    const Assembly b = assemble(specimen, Material{}, o);
+    EXPECT_NEAR(b.coordination_interior, z, 0.05) << "target " << z;
+    EXPECT_LT(b.lambda, a.lambda);  // the interior is reached with fewer links than the all-DE count needs
+    EXPECT_LT(b.coordination, z);
   }
+}
+
+// A face-centred cubic lattice of touching equal spheres: every interior DE has exactly 12 neighbours
+// at D = Ra + Rb, and the next shell lies at sqrt(2) times that distance (6 more).
+TEST(Assembly, InteriorCountOfAnFccLatticeIsItsTwelveTouchingNeighbours) {
+  const double spacing = 0.02, r = spacing / (2 * std::sqrt(2.0));
+  const SpherePacking fcc = testing::fcc_packing(6, 6, 6, spacing, r, r, 0.0, 1);
+  AssemblyOptions o;
+  o.coordination = 12;
+  const Assembly interior = assemble(fcc, Material{}, o);
+  EXPECT_NEAR(interior.lambda, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(interior.coordination_interior, 12.0);
+  EXPECT_LT(interior.coordination, 12.0);  // the surface DEs miss the neighbours beyond the faces
+  EXPECT_GT(interior.interior_particles, 0u);
+  for (std::size_t i = 0; i < interior.spheres.size(); ++i)
+    EXPECT_EQ(interior.near_surface[i], !(interior.surface_distance[i] > 2 * r)) << i;
+
+  o.coordination_over = CoordinationCount::all;
+  const Assembly all = assemble(fcc, Material{}, o);
+  EXPECT_GE(all.lambda, std::sqrt(2.0) * (1 - 1e-12));  // the second shell is needed to make up for the surface
+  EXPECT_GT(all.coordination_interior, 16.0);  // DEs just deeper than 2 rmax miss a few second neighbours
+  EXPECT_DOUBLE_EQ(all.coordination_profile.back().coordination, 18.0);
+  EXPECT_GE(all.coordination, 12.0);
+}
+
+// The profile partitions the DEs by their distance to the surface: counts and link ends add up,
+// bands are contiguous, and the deepest band of the lattice has its bulk coordination.
+TEST(Assembly, CoordinationProfileAddsUpToTheWholeSpecimen) {
+  const double spacing = 0.02, r = spacing / (2 * std::sqrt(2.0));
+  const Assembly a = assemble(testing::fcc_packing(6, 6, 6, spacing, r, r, 0.0, 1), Material{}, AssemblyOptions{});
+  ASSERT_GE(a.coordination_profile.size(), 3u);
+  std::size_t count = 0;
+  double ends = 0;
+  for (std::size_t k = 0; k < a.coordination_profile.size(); ++k) {
+    const CoordinationBand& b = a.coordination_profile[k];
+    count += b.particles;
+    ends += b.coordination * static_cast<double>(b.particles);
+    if (k > 0) {
+      EXPECT_EQ(b.from, a.coordination_profile[k - 1].to);
+    }
+  }
+  EXPECT_EQ(count, a.spheres.size());
+  EXPECT_NEAR(ends, 2.0 * static_cast<double>(a.links.size()), 1e-9);
+  EXPECT_FALSE(std::isfinite(a.coordination_profile.back().to));
+  EXPECT_DOUBLE_EQ(a.coordination_profile.back().coordination, 12.0);
+  EXPECT_LT(a.coordination_profile[1].coordination, 12.0);  // the DEs on the faces
+}
+
+TEST(Assembly, SurfaceDistancesGivenAreUsedInTheInputOrder) {
+  const double spacing = 0.02, r = spacing / (2 * std::sqrt(2.0));
+  const SpherePacking fcc = testing::fcc_packing(4, 4, 4, spacing, r, r, 0.0, 1);
+  AssemblyOptions o;
+  o.coordination = 6;
+  o.surface_distance.resize(fcc.size());
+  for (std::size_t i = 0; i < fcc.size(); ++i) o.surface_distance[i] = fcc.centre[i].x;  // a surface at x = 0 only
+  const Assembly a = assemble(fcc, Material{}, o);
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) EXPECT_EQ(a.surface_distance[i], a.spheres.centre[i].x);
+  o.surface_distance.pop_back();
+  EXPECT_THROW(assemble(fcc, Material{}, o), InputError);
 }
 
 TEST(Assembly, LinksAreExactlyThePairsWithinLambda) {
@@ -102,6 +167,8 @@ TEST(Assembly, RefusesBadPackings) {
   AssemblyOptions impossible;
   impossible.coordination = 1000;
   EXPECT_THROW(assemble(specimen, Material{}, impossible), InputError);
+  AssemblyOptions too_thin;  // no DE lies 2 rmax deep in a slab one cell thick
+  EXPECT_THROW(assemble(testing::fcc_packing(6, 6, 1, 0.02, 0.007, 0.007, 0.0, 1), Material{}, too_thin), InputError);
 }
 
 TEST(Assembly, RefusesCoincidentCentresNamingThem) {
@@ -124,6 +191,7 @@ TEST(Assembly, LambdaIsNeverBelowOne) {
   const SpherePacking dense = testing::fcc_packing(3, 3, 3, 0.02, 0.0085, 0.0095, 0.02, 4);
   AssemblyOptions o;
   o.coordination = 4;
+  o.coordination_over = CoordinationCount::all;
   const Assembly a = assemble(dense, Material{}, o);
   EXPECT_EQ(a.lambda, 1.0);
   EXPECT_GT(a.coordination, 4.0);

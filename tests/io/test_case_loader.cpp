@@ -31,7 +31,9 @@ TEST(CaseLoader, EmptyFileGivesTheDefaults) {
   EXPECT_EQ(c.specimen.file, "");
   EXPECT_FALSE(c.specimen.element_size.has_value());
   EXPECT_EQ(c.specimen.seed, 1u);
-  EXPECT_EQ(c.specimen.target_compactness, 0);  // densify to completion
+  EXPECT_EQ(c.specimen.target_compactness, 0.615);  // the paper's reference specimen
+  EXPECT_EQ(c.specimen.coordination_over, "interior");
+  EXPECT_FALSE(c.test.strain_rate_elastic.has_value());
   EXPECT_DOUBLE_EQ(c.material.young_modulus, d.material.young_modulus);
   EXPECT_DOUBLE_EQ(c.material.poisson_ratio, d.material.poisson_ratio);
   EXPECT_TRUE(c.material.mtl.enabled);

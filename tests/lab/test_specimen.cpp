@@ -2,7 +2,9 @@
 // sphere inside the solid, none in an opening, Z on target, an isotropic fabric (the paper's Fig. 7).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 
 #include "assembly/fabric.hpp"
@@ -23,14 +25,20 @@ void expect_isotropic(const Assembly& a) {
   for (double e : fabric_eigenvalues(a)) EXPECT_NEAR(e, 1.0 / 3, 0.05 / 3);
 }
 
-// The paper's reference box as the examples build it (structured mesh, densified to 0.615).
+// The defaults are the paper's reference specimen (section 3.1): the 0.45 x 0.20 x 0.20 m box, 4 tets
+// per width, about 8 630 DEs of mean radius 0.6 cm, radius ratio 3, compactness 0.60, Z = 12.
 TEST(LabSpecimen, ReferenceBoxHasTheIssuesFigures) {
-  Case c;  // the defaults: the 0.45 x 0.20 x 0.20 m box, 4 tets per width, platens of 0.025 m
-  c.specimen.target_compactness = 0.615;
+  const Case c;
   const Assembly a = build_specimen(c).assembly;
-  EXPECT_NEAR(static_cast<double>(a.spheres.size()), 8630, 0.10 * 8630);  // 8 952 measured
-  EXPECT_NEAR(a.coordination, 12, 0.05);
+  EXPECT_GE(a.spheres.size(), 7500u);  // 8 952 measured
+  EXPECT_LE(a.spheres.size(), 9800u);
+  EXPECT_NEAR(a.coordination_interior, 12, 0.05);
+  EXPECT_LT(a.coordination, 11);  // the surface DEs, about half of them, have fewer links
   EXPECT_GE(a.compactness, 0.60);
+  const auto [r_min, r_max] = std::minmax_element(a.spheres.radius.begin(), a.spheres.radius.end());
+  EXPECT_NEAR(*r_max / *r_min, 3.0, 0.01);
+  const double r_mean = std::accumulate(a.spheres.radius.begin(), a.spheres.radius.end(), 0.0) / a.spheres.size();
+  EXPECT_NEAR(r_mean, 0.006, 0.0003);  // 0.595 cm measured
   expect_isotropic(a);  // 0.328-0.339 measured
   const double tol = tolerance(a);
   for (std::size_t i = 0; i < a.spheres.size(); ++i)
@@ -58,7 +66,7 @@ TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
     ASSERT_GE(p.x - r, -tol) << i;
     ASSERT_LE(p.x + r, 0.12 + tol) << i;
   }
-  EXPECT_NEAR(a.coordination, 12, 0.05);
+  EXPECT_NEAR(a.coordination_interior, 12, 0.05);
   expect_isotropic(a);
   EXPECT_GE(a.compactness, 0.58);  // of the faceted volume; 0.626 at 4 tets per diameter on 0.16 m
   // The faceted volume is below the round one: about 5 % at 3 tets per diameter.
@@ -93,7 +101,7 @@ void expect_inside_holed_plate(const Assembly& a) {
     const double from_axis = std::hypot(p.x - 0.20, p.y - 0.10);
     ASSERT_GE(from_axis - r, hole - facet_depth - tol) << "sphere " << i << " reaches into the opening";
   }
-  EXPECT_NEAR(a.coordination, 12, 0.05);
+  EXPECT_NEAR(a.coordination_interior, 12, 0.05);
   expect_isotropic(a);
 }
 

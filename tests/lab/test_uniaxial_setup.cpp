@@ -21,8 +21,8 @@ TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {
   c.test.strain_rate = 0.1;
   const Assembly a = small_prism(0.015);
   const UniaxialGeometry g = uniaxial_geometry(a, 0.015);
-  Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression);
-  Simulation tens = make_uniaxial_simulation(a, c, LoadDirection::tension);
+  Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression, c.test.strain_rate);
+  Simulation tens = make_uniaxial_simulation(a, c, LoadDirection::tension, c.test.strain_rate);
   EXPECT_NEAR(comp.groups()[0].velocity.x, 0.5 * 0.1 * g.net_length, 1e-15);   // low-x platen, +x
   EXPECT_NEAR(comp.groups()[1].velocity.x, -0.5 * 0.1 * g.net_length, 1e-15);  // high-x platen, -x
   EXPECT_EQ(tens.groups()[0].velocity.x, -comp.groups()[0].velocity.x);
@@ -38,8 +38,8 @@ TEST(LabUniaxial, TensionTakesItsOwnRateAndFixedPlatensHoldLateralMotionAndRotat
   c.test.platen_lateral = "fixed";
   const Assembly a = small_prism(0.015);
   const double half_length = 0.5 * uniaxial_geometry(a, 0.015).net_length;
-  Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression);
-  Simulation tens = make_uniaxial_simulation(a, c, LoadDirection::tension);
+  Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression));
+  Simulation tens = make_uniaxial_simulation(a, c, LoadDirection::tension, strain_rate(c, a, TestKind::tension));
   EXPECT_NEAR(comp.groups()[0].velocity.x, 0.1 * half_length, 1e-15);
   EXPECT_NEAR(tens.groups()[0].velocity.x, -0.02 * half_length, 1e-15);
   for (const VelocityGroup& g : comp.groups()) {
@@ -50,12 +50,32 @@ TEST(LabUniaxial, TensionTakesItsOwnRateAndFixedPlatensHoldLateralMotionAndRotat
   }
 }
 
+// The elastic test's own rate: given, or derived so that the kinetic energy of the imposed linear
+// velocity field, rho rate^2 L^3 A / 24, is half of 1e-3 x the elastic energy E eps^2 A L / 2 at the
+// first strain of the fit window.
+TEST(LabUniaxial, ElasticTestRunsAtItsOwnQuasiStaticRate) {
+  Case c;
+  c.specimen.platen_thickness = 0.015;
+  c.test.strain_rate = 0.5;
+  const Assembly a = small_prism(0.015);
+  const double L = uniaxial_geometry(a, 0.015).net_length;
+  const double rate = strain_rate(c, a, TestKind::elastic);
+  EXPECT_EQ(rate, quasi_static_elastic_rate(c, L));
+  const double eps = c.test.elastic_window[0] * c.test.elastic_max_strain, rho = c.material.density;
+  const double kinetic = rho * rate * rate * L * L * L / 24, elastic = c.material.young_modulus * eps * eps * L / 2;
+  EXPECT_NEAR(kinetic / elastic, 0.5e-3, 1e-12);
+  EXPECT_LT(rate, c.test.strain_rate);
+  c.test.strain_rate_elastic = 0.3;
+  EXPECT_EQ(strain_rate(c, a, TestKind::elastic), 0.3);
+  EXPECT_EQ(strain_rate(c, a, TestKind::compression), 0.5);
+}
+
 TEST(LabUniaxial, RefusesPlatensThatLeaveNoSpecimen) {
   Case c;
   for (double thickness : {0.0, 0.07, 0.2}) {
     c.specimen.platen_thickness = thickness;
     const Assembly a = small_prism(thickness);
-    EXPECT_THROW(make_uniaxial_simulation(a, c, LoadDirection::compression), InputError) << thickness;
+    EXPECT_THROW(make_uniaxial_simulation(a, c, LoadDirection::compression, c.test.strain_rate), InputError) << thickness;
   }
 }
 

@@ -1,0 +1,32 @@
+// One case through the virtual lab, as `cdem run` does it: the specimen built once, then each test
+// of test.type run (or resumed from its checkpoint, or kept when it finished earlier), and
+// DIR/summary.json written. `cdem sweep` calls it once per point of its grid, so that a sweep's run
+// gives the numbers of the same `cdem run`, bit for bit.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/case.hpp"
+
+namespace cdem {
+
+struct RunRequest {
+  std::string file, out_dir;
+  std::vector<std::string> overrides;  // --set key.path=value, in order
+  bool resume = false, quiet = false;
+  std::uint64_t stop_after_steps = 0;  // 0: run to the end
+};
+
+struct RunOutcome {
+  bool interrupted = false;       // stopped by stop_after_steps; a checkpoint holds the rest
+  nlohmann::ordered_json summary;  // what DIR/summary.json holds (empty when interrupted)
+  TargetsConfig targets;           // the case's, for the table of results
+};
+
+// Throws InputError for bad input, RunError when a run fails.
+RunOutcome run_case(const RunRequest& request);
+
+}  // namespace cdem
