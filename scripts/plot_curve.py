@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Stress-strain plot of cdem curve files (DESIGN.md "Output files": <test>/curve.csv).
 
-    /usr/bin/python3 scripts/plot_curve.py OUT.png CURVE.csv [LABEL] [CURVE2.csv LABEL2 ...]
+    /usr/bin/python3 scripts/plot_curve.py [--overlay] [--title TEXT] OUT.png CURVE.csv [LABEL] [CURVE2.csv LABEL2 ...]
 
 Each curve.csv has the header time,strain_axial,strain_lateral,stress_axial,kinetic_energy,broken_links
 (SI: strain, Pa). The plot shows stress in MPa against axial strain in 1e-3 (solid) and against
@@ -10,7 +10,8 @@ in the title. Strains are drawn in the test's own direction: both are negated wh
 at the peak is negative (a compression curve with tension-positive strains), so the axial branch is
 on the positive side whatever the sign convention of the file. A LABEL is any argument that does not
 end in .csv; without one the curve is named after its folder (compression/curve.csv -> compression).
-The PNG is written atomically (OUT.png.tmp, then renamed). Needs only numpy and matplotlib (Debian:
+--overlay (many curves, as `cdem sweep` draws them): the legend names the axial curves only, and the
+peaks are marked without their values; --title replaces the title of peak values. The PNG is written atomically (OUT.png.tmp, then renamed). Needs only numpy and matplotlib (Debian:
 python3-numpy, python3-matplotlib); any error is one line on stderr and exit status 1.
 """
 import csv
@@ -24,16 +25,28 @@ class CurveError(Exception):
     pass
 
 
+USAGE = "usage: plot_curve.py [--overlay] [--title TEXT] OUT.png CURVE.csv [LABEL] [CURVE2.csv LABEL2 ...]"
+
+
 def parse_arguments(argv):
-    """OUT.png, then (csv, label) pairs; a label is optional after each csv."""
+    """Options, OUT.png, then (csv, label) pairs; a label is optional after each csv."""
+    argv, options = list(argv), {"overlay": False, "title": None}
+    while argv and argv[0] in ("--overlay", "--title"):
+        flag = argv.pop(0)
+        if flag == "--overlay":
+            options["overlay"] = True
+        elif not argv:
+            raise CurveError("--title needs a text; " + USAGE)
+        else:
+            options["title"] = argv.pop(0)
     if len(argv) < 2:
-        raise CurveError("usage: plot_curve.py OUT.png CURVE.csv [LABEL] [CURVE2.csv LABEL2 ...]")
+        raise CurveError(USAGE)
     out, rest, curves = argv[0], argv[1:], []
     while rest:
         path = rest.pop(0)
         label = rest.pop(0) if rest and not rest[0].lower().endswith(".csv") else ""
         curves.append((path, label or os.path.basename(os.path.dirname(os.path.abspath(path))) or path))
-    return out, curves
+    return out, curves, options
 
 
 def read_curve(path):
@@ -67,7 +80,8 @@ def read_curve(path):
 
 
 def main(argv):
-    out, curves = parse_arguments(argv)
+    out, curves, options = parse_arguments(argv)
+    overlay = options["overlay"]
     data = [(read_curve(path), label) for path, label in curves]  # every file checked before plotting
     try:
         import matplotlib
@@ -87,16 +101,17 @@ def main(argv):
         if axial[peak] < 0:
             axial, lateral = -axial, -lateral
         colour = f"C{k}"
-        ax.plot(axial, stress, "-", color=colour, label=f"{label}: axial")
-        ax.plot(lateral, stress, "--", color=colour, label=f"{label}: lateral")
+        ax.plot(axial, stress, "-", color=colour, label=label if overlay else f"{label}: axial")
+        ax.plot(lateral, stress, "--", color=colour, label="_nolegend_" if overlay else f"{label}: lateral")
         ax.plot([axial[peak]], [stress[peak]], "o", color=colour)
-        ax.annotate(f"{stress[peak]:.3g} MPa", (axial[peak], stress[peak]), textcoords="offset points",
-                    xytext=(5, 5), color=colour)
+        if not overlay:
+            ax.annotate(f"{stress[peak]:.3g} MPa", (axial[peak], stress[peak]), textcoords="offset points",
+                        xytext=(5, 5), color=colour)
         peaks.append(f"{label} {stress[peak]:.3g} MPa at {axial[peak]:.3g}e-3")
     ax.axvline(0, color="0.6", linewidth=0.8)
     ax.set_xlabel("strain (1e-3): axial > 0, lateral dashed")
     ax.set_ylabel("axial stress (MPa)")
-    ax.set_title("peak: " + "; ".join(peaks), fontsize=10)
+    ax.set_title(options["title"] or "peak: " + "; ".join(peaks), fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

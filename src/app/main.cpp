@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cdem::add_pack_command(app);
   cdem::add_run_command(app);
+  cdem::add_sweep_command(app);
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {

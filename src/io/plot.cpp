@@ -73,14 +73,17 @@ ChildResult run_child(std::vector<std::string> args) {
 std::string plot_curve_script() { return std::string(CDEM_SCRIPTS_DIR) + "/plot_curve.py"; }
 
 bool plot_curves(const std::string& script, const std::string& png,
-                 const std::vector<std::pair<std::string, std::string>>& csv_and_labels, std::string& message) {
+                 const std::vector<std::pair<std::string, std::string>>& csv_and_labels, std::string& message,
+                 const std::vector<std::string>& options) {
   const std::string failed = png + " not written: ";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
     message = failed + fmt::format("the plot script '{}' is missing", script);
     return false;
   }
-  std::vector<std::string> args = {plot_python, script, png};
+  std::vector<std::string> args = {plot_python, script};
+  args.insert(args.end(), options.begin(), options.end());
+  args.push_back(png);
   for (const auto& [csv, label] : csv_and_labels) {
     args.push_back(csv);
     args.push_back(label);
