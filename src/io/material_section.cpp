@@ -35,6 +35,7 @@ Material read_material(yaml::Map m) {
   m.get("softening", mat.softening, Range::ge(0));
   m.get("friction_angle_cohesive", mat.friction_angle_cohesive, Range::in("[)", 0, 90));
   m.get("friction_angle_contact", mat.friction_angle_contact, Range::in("[)", 0, 90));
+  m.get("stiffness_ratio", mat.stiffness_ratio, Range::in("[]", 0, 1));
   m.done();
 
   // Eq. 2: Ks/Kn = (1 - alpha nu) / (1 + nu), so Ks >= 0 needs nu < 1/alpha.

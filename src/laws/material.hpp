@@ -1,6 +1,7 @@
 // The local parameters of the concrete model (MODEL.md 1.3-1.7), in SI units, angles in degrees.
 // The defaults are the paper's C50 set with the MTL (Table 5, beta_r = eta = 5).
 #pragma once
+#include <optional>
 
 namespace cdem {
 
@@ -34,6 +35,9 @@ struct Material {
   double poisson_ratio = 0.2;   // nu
   double density = 2400;        // of the concrete, kg/m^3; DEs get density / compactness
   MicroMacro micro_macro = paper_micro_macro(true);
+  // kappa = Ks/Kn of the identification runs of Fig. 8: when given, Kn = E Sint / D_init and
+  // Ks = kappa Kn, and Eq. 2 (alpha, beta, gamma, nu) does not set the stiffnesses.
+  std::optional<double> stiffness_ratio;
   double tension_cutoff = 3.65e6;        // T, Pa
   double cohesion = 14e6;                // C0, Pa
   double softening = 13;                 // zeta, -

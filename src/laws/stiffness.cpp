@@ -21,10 +21,15 @@ InteractionConstants interaction_constants(double radius_a, double radius_b, dou
   InteractionConstants c;
   c.interaction_area = pi * r * r;  // Sint = pi min(Ra,Rb)^2
   c.initial_distance = reference_distance;
-  // Eq. 2: Kn = (E Sint / D_init) (1 + alpha) / (beta (1 + nu) + gamma (1 - alpha nu)), Ks = Kn (1 - alpha nu)/(1 + nu)
-  c.normal_stiffness = m.young_modulus * c.interaction_area / reference_distance * (1 + mm.alpha) /
-                       (mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu));
-  c.shear_stiffness = c.normal_stiffness * shear_to_normal_ratio(mm, nu);
+  if (m.stiffness_ratio) {  // Fig. 8's identification runs
+    c.normal_stiffness = m.young_modulus * c.interaction_area / reference_distance;
+    c.shear_stiffness = c.normal_stiffness * *m.stiffness_ratio;
+  } else {
+    // Eq. 2: Kn = (E Sint / D_init) (1 + alpha) / (beta (1 + nu) + gamma (1 - alpha nu)), Ks = Kn (1 - alpha nu)/(1 + nu)
+    c.normal_stiffness = m.young_modulus * c.interaction_area / reference_distance * (1 + mm.alpha) /
+                         (mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu));
+    c.shear_stiffness = c.normal_stiffness * shear_to_normal_ratio(mm, nu);
+  }
   const double inertia = pi * r * r * r * r / 4;  // I of the equivalent beam, Eq. 10-11
   c.rolling_stiffness = m.mtl.beta_r * m.young_modulus * inertia / reference_distance;  // Eq. 11
   c.plastic_moment = m.mtl.eta * m.tension_cutoff * inertia / r;                        // Eq. 12

@@ -122,6 +122,22 @@ TEST(StiffnessEq2, OrdersOfMagnitudeOfModelSection18) {
   EXPECT_LT(small.rolling_stiffness, 0.2 * 1.2e4);
 }
 
+// The identification runs of Fig. 8 bypass Eq. 2: Kn = E Sint / D_init, Ks = kappa Kn, whatever nu,
+// alpha, beta and gamma say; the MTL constants stay those of Eqs. 11-12.
+TEST(StiffnessEq2, StiffnessRatioGivesTheIdentificationStiffnesses) {
+  Material m;
+  m.poisson_ratio = 0.1;
+  const InteractionConstants eq2 = interaction_constants(6e-3, 4e-3, 10.5e-3, m);
+  for (double kappa : {0.0, 0.25, 1.0}) {
+    m.stiffness_ratio = kappa;
+    const InteractionConstants c = interaction_constants(6e-3, 4e-3, 10.5e-3, m);
+    EXPECT_DOUBLE_EQ(c.normal_stiffness, 30e9 * kPi * 4e-3 * 4e-3 / 10.5e-3);
+    EXPECT_DOUBLE_EQ(c.shear_stiffness, kappa * c.normal_stiffness);
+    EXPECT_EQ(c.rolling_stiffness, eq2.rolling_stiffness);
+    EXPECT_EQ(c.plastic_moment, eq2.plastic_moment);
+  }
+}
+
 TEST(StiffnessEq2, LawSettingsCarryTheMaterial) {
   Material m;
   m.friction_angle_cohesive = 35;
