@@ -41,8 +41,10 @@ struct TestConfig {
   std::string platen_lateral = "free";            // free (lubricated) | fixed (lateral translation and rotation held)
   double post_peak_stress_ratio = 0.3;            // stop when stress < ratio * peak after the peak
   double max_strain = 0.01;                       // stop at this axial strain
-  double elastic_max_strain = 2.0e-4;             // the elastic test's only stop
-  std::array<double, 2> elastic_window{0.1, 0.4};  // E and nu fitted where |stress| is in this fraction of the peak
+  double elastic_max_strain = 1.0e-4;             // the elastic test's only stop
+  std::array<double, 2> elastic_window{0.1, 0.4};  // compression, tension: E and nu fitted where |stress| is in this
+                                                   // fraction of the peak
+  std::array<double, 2> elastic_test_window{0.2, 0.8};  // the elastic test's, a fraction of its final stress
 };
 
 struct TargetsConfig {

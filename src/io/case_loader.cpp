@@ -65,13 +65,16 @@ TestConfig read_test(yaml::Map m) {
   m.get("platen_lateral", t.platen_lateral, {"free", "fixed"});
   m.get("elastic_max_strain", t.elastic_max_strain, Range::gt(0));
   m.get("elastic_window", t.elastic_window, Range::in("[]", 0, 1));
+  m.get("elastic_test_window", t.elastic_test_window, Range::in("[]", 0, 1));
   yaml::Map stop = m.section("stop");
   stop.get("post_peak_stress_ratio", t.post_peak_stress_ratio, Range::in("()", 0, 1));
   stop.get("max_strain", t.max_strain, Range::gt(0));
   stop.done();
-  if (!(t.elastic_window[0] < t.elastic_window[1]))
-    m.fail("elastic_window", fmt::format("expected [low, high] with low < high (fractions of the peak stress), got "
-                                         "[{}, {}]", t.elastic_window[0], t.elastic_window[1]));
+  for (const auto& [key, window] : {std::pair{"elastic_window", t.elastic_window},
+                                     std::pair{"elastic_test_window", t.elastic_test_window}})
+    if (!(window[0] < window[1]))
+      m.fail(key, fmt::format("expected [low, high] with low < high (fractions of the peak stress), got [{}, {}]",
+                              window[0], window[1]));
   if (t.ramp_strain >= t.max_strain)
     m.fail("ramp_strain", fmt::format("expected a ramp shorter than stop.max_strain = {}, got {}", t.max_strain,
                                       t.ramp_strain));

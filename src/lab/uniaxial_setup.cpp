@@ -11,7 +11,7 @@
 namespace cdem {
 
 double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio) {
-  const double strain = c.test.elastic_window[0] * c.test.elastic_max_strain;
+  const double strain = c.test.elastic_test_window[0] * c.test.elastic_max_strain;
   return strain * std::sqrt(6 * c.material.young_modulus * kinetic_ratio / c.material.density) / net_length;
 }
 

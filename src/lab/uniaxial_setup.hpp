@@ -26,7 +26,7 @@ double strain_rate(const Case& c, const Assembly& assembly, TestKind kind);
 
 // The elastic test's default rate: the kinetic energy of the imposed straining, rho rate^2 L^3 A / 24
 // (the linear velocity field over the net length L), stays below `kinetic_ratio` x the elastic energy
-// E eps^2 A L / 2 from the first strain of the fit window on (eps = window low x elastic_max_strain),
+// E eps^2 A L / 2 from the first strain of the fit window on (eps = elastic_test_window low x elastic_max_strain),
 // with a factor 2 to spare in energy: rate = eps sqrt(12 E kinetic_ratio / (2 rho L^2)).
 double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio = 1e-3);
 

@@ -47,7 +47,7 @@ UniaxialTest::UniaxialTest(const Assembly& a, const Case& c, TestKind kind)
       post_peak_ratio_(c.test.post_peak_stress_ratio),
       row_every_(c.output.curve_every_strain),
       vtk_every_(c.output.vtk_every_strain),
-      elastic_window_(c.test.elastic_window),
+      elastic_window_(kind == TestKind::elastic ? c.test.elastic_test_window : c.test.elastic_window),
       sense_(kind == TestKind::tension ? -1.0 : 1.0),
       initial_(a.spheres.centre) {
   const double low_face = a.box_min.x + c.specimen.platen_thickness;

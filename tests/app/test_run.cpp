@@ -117,6 +117,30 @@ TEST(RunCommand, ACheckpointOfAnotherCaseIsRefused) {
   EXPECT_NE(r.err.find("another case"), std::string::npos) << r.err;
 }
 
+// The elastic test at its default rate passes its quasi-static indicators; run at the compression
+// rate of the examples (0.5/s) its kinetic energy is several times 1e-3 of the elastic energy over
+// the fit window: a warning names the key to lower, and summary.json says so.
+TEST(RunCommand, AnElasticTestRunTooFastIsFlagged) {
+  TempDir dir;
+  const std::string small = quote(example("c50_small.yaml")) + " --set test.type=elastic --threads 2 -q";
+  const CliRun slow = run_cdem(dir.path(), "run " + small + " -o slow");
+  ASSERT_EQ(slow.status, 0) << describe(slow);
+  const nlohmann::json s = read_json(dir.path() / "slow/summary.json");
+  EXPECT_TRUE(s["elastic"]["quasi_static"]["ok"].get<bool>()) << s["elastic"]["quasi_static"];
+  EXPECT_LT(s["elastic"]["quasi_static"]["max_kinetic_to_elastic"].get<double>(), 1e-3);
+  EXPECT_TRUE(s["warnings"].empty());
+  EXPECT_EQ(slow.err.find("warning"), std::string::npos) << slow.err;
+
+  const CliRun fast = run_cdem(dir.path(), "run " + small + " -o fast --set test.strain_rate_elastic=0.5");
+  ASSERT_EQ(fast.status, 0) << describe(fast);
+  const nlohmann::json f = read_json(dir.path() / "fast/summary.json");
+  EXPECT_FALSE(f["elastic"]["quasi_static"]["ok"].get<bool>());
+  EXPECT_GT(f["elastic"]["quasi_static"]["max_kinetic_to_elastic"].get<double>(), 3e-3);
+  ASSERT_EQ(f["warnings"].size(), 1u);
+  EXPECT_NE(f["warnings"][0].get<std::string>().find("test.strain_rate_elastic"), std::string::npos) << f["warnings"];
+  EXPECT_NE(fast.err.find("elastic: warning: not quasi-static"), std::string::npos) << fast.err;
+}
+
 TEST(RunCommand, BadInputNamesTheKeyAndExitsTwo) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);

@@ -61,7 +61,7 @@ TEST(LabUniaxial, ElasticTestRunsAtItsOwnQuasiStaticRate) {
   const double L = uniaxial_geometry(a, 0.015).net_length;
   const double rate = strain_rate(c, a, TestKind::elastic);
   EXPECT_EQ(rate, quasi_static_elastic_rate(c, L));
-  const double eps = c.test.elastic_window[0] * c.test.elastic_max_strain, rho = c.material.density;
+  const double eps = c.test.elastic_test_window[0] * c.test.elastic_max_strain, rho = c.material.density;
   const double kinetic = rho * rate * rate * L * L * L / 24, elastic = c.material.young_modulus * eps * eps * L / 2;
   EXPECT_NEAR(kinetic / elastic, 0.5e-3, 1e-12);
   EXPECT_LT(rate, c.test.strain_rate);
