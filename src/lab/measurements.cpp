@@ -117,6 +117,18 @@ PeakResult find_peak(const std::vector<double>& strain, const std::vector<double
   return p;
 }
 
+FractureEnergy fracture_energy(const std::vector<double>& strain, const std::vector<double>& stress, double young_modulus,
+                               double gauge_length) {
+  if (!(young_modulus > 0)) throw RunError(fmt::format("fracture_energy: E = {} Pa, expected > 0", young_modulus));
+  const PeakResult peak = find_peak(strain, stress);
+  FractureEnergy g;
+  auto opening = [&](std::size_t k) { return gauge_length * (strain[k] - stress[k] / young_modulus); };
+  for (std::size_t k = peak.index + 1; k < stress.size(); ++k)
+    g.energy += 0.5 * (stress[k] + stress[k - 1]) * (opening(k) - opening(k - 1));
+  g.end_stress = peak.stress != 0 ? stress.back() / peak.stress : 0.0;
+  return g;
+}
+
 ElasticFit fit_elastic(const std::vector<double>& strain_axial, const std::vector<double>& strain_lateral,
                        const std::vector<double>& stress, double low, double high) {
   require_same_size(stress.size(), strain_axial.size(), "strain_axial", "fit_elastic");

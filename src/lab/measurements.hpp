@@ -66,4 +66,18 @@ struct PeakResult {
 // Throws RunError on an empty curve or when the sizes differ.
 PeakResult find_peak(const std::vector<double>& strain, const std::vector<double>& stress);
 
+struct FractureEnergy {
+  double energy = 0;        // J/m^2: post-peak work per unit cross-section
+  double end_stress = 0;    // the last sample's stress, a fraction of the peak: the tail beyond is not counted
+};
+
+// The tensile fracture energy G_F from a tension curve (stress and strain positive in tension): the
+// work of the stress on the crack opening w = L (strain - stress / E) after the peak (trapezoids),
+// L the gauge length and E the elastic modulus (Hillerborg et al. 1976, Cem. Concr. Res. 6:773). The
+// bulk unloads elastically as the crack opens, so strain - stress / E is the inelastic (crack) part
+// of the strain: the elastic energy the bulk gives back is not counted twice. Throws RunError when
+// the sizes differ, the curve is empty or E <= 0.
+FractureEnergy fracture_energy(const std::vector<double>& strain, const std::vector<double>& stress, double young_modulus,
+                               double gauge_length);
+
 }  // namespace cdem

@@ -66,6 +66,10 @@ nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
   j["peak_strain"] = r.peak_strain;
   if (r.kind == TestKind::compression)
     j["ductility_D05"] = r.ductility_D05 ? nlohmann::ordered_json(*r.ductility_D05) : nlohmann::ordered_json();
+  if (r.kind == TestKind::tension) {
+    j["fracture_energy"] = r.fracture_energy ? nlohmann::ordered_json(*r.fracture_energy) : nlohmann::ordered_json();
+    j["fracture_energy_end_stress"] = r.fracture_energy_end_stress;
+  }
   j["steps"] = r.steps;
   j["wall_seconds"] = wall_seconds;
   j["stop_reason"] = r.stop_reason;

@@ -162,6 +162,11 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
   r.fit_stress_high = fit.stress_high;
   r.fit_points = fit.points;
   r.young_modulus_platen = fit_elastic(strain, lateral, stress, elastic_window_[0], elastic_window_[1]).young_modulus;
+  if (kind_ == TestKind::tension && r.young_modulus_platen > 0) {  // the platen strain over the net length
+    const FractureEnergy g = fracture_energy(strain, stress, r.young_modulus_platen, geometry_.net_length);
+    r.fracture_energy = g.energy;
+    r.fracture_energy_end_stress = g.end_stress;
+  }
 
   // The quasi-static window: the pre-peak rows from limits.window x peak on; for the elastic test,
   // whose last row is its peak, the rows of its fit window.

@@ -246,5 +246,28 @@ TEST(MeasurePeak, RefusesAnEmptyOrMismatchedCurve) {
   EXPECT_THROW(find_peak({0, 1e-3}, {0}), RunError);
 }
 
+// A linear softening law in the crack opening, sigma = ft (1 - w / wc), on a bar of length L whose
+// bulk unloads along E: G_F = ft wc / 2 whatever L, also when the curve snaps back (strain falling).
+TEST(MeasureFractureEnergy, LinearSofteningGivesHalfTheStrengthTimesTheCriticalOpening) {
+  const double E = 30e9, ft = 4e6, wc = 50e-6;
+  for (double L : {0.1, 0.4, 5.0}) {  // at 5 m the elastic unloading outruns the opening: snap-back
+    std::vector<double> strain, stress;
+    for (int k = 0; k <= 20; ++k) {
+      stress.push_back(ft * k / 20.0);
+      strain.push_back(stress.back() / E);
+    }
+    for (int k = 1; k <= 40; ++k) {
+      const double w = wc * k / 40.0, s = ft * (1 - w / wc);
+      stress.push_back(s);
+      strain.push_back(s / E + w / L);
+    }
+    const FractureEnergy g = fracture_energy(strain, stress, E, L);
+    EXPECT_NEAR(g.energy, 0.5 * ft * wc, 1e-9 * ft * wc) << "L = " << L;
+    EXPECT_EQ(g.end_stress, 0.0);
+  }
+  EXPECT_THROW(fracture_energy({0, 1e-4}, {0, 1e6}, 0, 0.4), RunError);
+}
+
 }  // namespace
 }  // namespace cdem
+
