@@ -20,5 +20,6 @@ void add_bench_command(CLI::App& app);
 void add_pack_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace cdem

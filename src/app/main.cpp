@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cdem::add_pack_command(app);
   cdem::add_run_command(app);
   cdem::add_sweep_command(app);
+  cdem::add_calibrate_command(app);
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {

@@ -40,6 +40,7 @@ struct TestConfig {
   bool initial_velocity_field = true;             // start the DEs on the linear velocity profile (as YADE setSpeeds)
   std::string platen_lateral = "free";            // free (lubricated) | fixed (lateral translation and rotation held)
   double post_peak_stress_ratio = 0.3;            // stop when stress < ratio * peak after the peak
+  std::optional<double> post_peak_stress_ratio_tension;  // the tension test's, when it differs
   double max_strain = 0.01;                       // stop at this axial strain
   double elastic_max_strain = 1.0e-4;             // the elastic test's only stop
   std::array<double, 2> elastic_window{0.1, 0.4};  // compression, tension: E and nu fitted where |stress| is in this
@@ -49,6 +50,23 @@ struct TestConfig {
 
 struct TargetsConfig {
   std::optional<double> young_modulus, poisson_ratio, compressive_strength, tensile_strength, ductility_D05;
+  std::optional<double> fracture_energy;  // J/m^2, the tensile G_F
+  std::optional<double> peak_strain;      // in compression; reported by calibrate, not calibrated
+};
+
+// `cdem calibrate` (the calibration section of a case; `cdem run` ignores it).
+struct CalibrationConfig {
+  std::vector<std::string> stages;  // elastic, strength, ductility; default: elastic and strength, and
+                                    // ductility when targets.ductility_D05 is given
+  // Relative tolerances on the targets.
+  double tolerance_young_modulus = 0.01, tolerance_poisson_ratio = 0.01;
+  double tolerance_compressive_strength = 0.01, tolerance_tensile_strength = 0.01;
+  double tolerance_fracture_energy = 0.10, tolerance_ductility_D05 = 0.10;
+  std::vector<double> stiffness_ratios{0, 0.2, 0.4, 0.6, 0.8, 1.0};  // Ks/Kn of the elastic identification
+  // Bounds of the free parameters: [low, high].
+  std::array<double, 2> bounds_tension_cutoff{0.3e6, 30e6}, bounds_cohesion{0.3e6, 300e6};
+  std::array<double, 2> bounds_softening{0.5, 60}, bounds_eta{0.5, 60};
+  int max_runs = 60;  // virtual tests in all, the κ sweep included
 };
 
 struct OutputConfig {
@@ -70,6 +88,7 @@ struct Case {
   Material material;
   TestConfig test;
   TargetsConfig targets;
+  CalibrationConfig calibration;
   OutputConfig output;
   SolverConfig solver;
 };

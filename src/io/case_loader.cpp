@@ -1,4 +1,5 @@
 // load_case: the case file of DESIGN.md "Case file", checked key by key.
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -68,6 +69,7 @@ TestConfig read_test(yaml::Map m) {
   m.get("elastic_test_window", t.elastic_test_window, Range::in("[]", 0, 1));
   yaml::Map stop = m.section("stop");
   stop.get("post_peak_stress_ratio", t.post_peak_stress_ratio, Range::in("()", 0, 1));
+  stop.get("post_peak_stress_ratio_tension", t.post_peak_stress_ratio_tension, Range::in("()", 0, 1));
   stop.get("max_strain", t.max_strain, Range::gt(0));
   stop.done();
   for (const auto& [key, window] : {std::pair{"elastic_window", t.elastic_window},
@@ -89,8 +91,48 @@ TargetsConfig read_targets(yaml::Map m) {
   m.get("compressive_strength", t.compressive_strength, Range::gt(0));
   m.get("tensile_strength", t.tensile_strength, Range::gt(0));
   m.get("ductility_D05", t.ductility_D05, Range::gt(0));
+  m.get("fracture_energy", t.fracture_energy, Range::gt(0));
+  m.get("peak_strain", t.peak_strain, Range::gt(0));
   m.done();
   return t;
+}
+
+// A [low, high] pair with 0 < low < high.
+void read_bounds(yaml::Map& m, const char* key, std::array<double, 2>& out) {
+  if (m.get(key, out, Range::gt(0)) && !(out[0] < out[1]))
+    m.fail(key, fmt::format("expected [low, high] with low < high, got [{}, {}]", out[0], out[1]));
+}
+
+CalibrationConfig read_calibration(yaml::Map m, const TargetsConfig& targets) {
+  CalibrationConfig c;
+  if (!m.get("stages", c.stages, {"elastic", "strength", "ductility"})) {
+    c.stages = {"elastic", "strength"};
+    if (targets.ductility_D05) c.stages.push_back("ductility");
+  }
+  yaml::Map tol = m.section("tolerance");
+  const Range fraction = Range::in("()", 0, 1);
+  tol.get("young_modulus", c.tolerance_young_modulus, fraction);
+  tol.get("poisson_ratio", c.tolerance_poisson_ratio, fraction);
+  tol.get("compressive_strength", c.tolerance_compressive_strength, fraction);
+  tol.get("tensile_strength", c.tolerance_tensile_strength, fraction);
+  tol.get("fracture_energy", c.tolerance_fracture_energy, fraction);
+  tol.get("ductility_D05", c.tolerance_ductility_D05, fraction);
+  tol.done();
+  if (m.get("stiffness_ratios", c.stiffness_ratios, Range::in("[]", 0, 1))) {
+    std::vector<double> k = c.stiffness_ratios;
+    std::sort(k.begin(), k.end());
+    if (std::unique(k.begin(), k.end()) - k.begin() < 3)
+      m.fail("stiffness_ratios", "expected at least 3 distinct values of Ks/Kn in [0, 1] (the paper's Fig. 8 uses 0 to 1)");
+  }
+  yaml::Map bounds = m.section("bounds");
+  read_bounds(bounds, "tension_cutoff", c.bounds_tension_cutoff);
+  read_bounds(bounds, "cohesion", c.bounds_cohesion);
+  read_bounds(bounds, "softening", c.bounds_softening);
+  read_bounds(bounds, "eta", c.bounds_eta);
+  bounds.done();
+  m.get("max_runs", c.max_runs, Range::ge(1));
+  m.done();
+  return c;
 }
 
 OutputConfig read_output(yaml::Map m) {
@@ -121,6 +163,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   yaml::Map material = root.section("material");
   yaml::Map test = root.section("test");
   yaml::Map targets = root.section("targets");
+  yaml::Map calibration = root.section("calibration");
   yaml::Map output = root.section("output");
   yaml::Map solver = root.section("solver");
   root.done();  // a misspelt section first: its keys would otherwise be silently ignored
@@ -131,6 +174,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   c.material = read_material(material);
   c.test = read_test(test);
   c.targets = read_targets(targets);
+  c.calibration = read_calibration(calibration, c.targets);
   c.output = read_output(output);
   c.solver = read_solver(solver);
   return c;

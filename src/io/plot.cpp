@@ -72,9 +72,8 @@ ChildResult run_child(std::vector<std::string> args) {
 
 std::string plot_curve_script() { return std::string(CDEM_SCRIPTS_DIR) + "/plot_curve.py"; }
 
-bool plot_curves(const std::string& script, const std::string& png,
-                 const std::vector<std::pair<std::string, std::string>>& csv_and_labels, std::string& message,
-                 const std::vector<std::string>& options) {
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& png,
+                     std::string& message) {
   const std::string failed = png + " not written: ";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
@@ -82,12 +81,7 @@ bool plot_curves(const std::string& script, const std::string& png,
     return false;
   }
   std::vector<std::string> args = {plot_python, script};
-  args.insert(args.end(), options.begin(), options.end());
-  args.push_back(png);
-  for (const auto& [csv, label] : csv_and_labels) {
-    args.push_back(csv);
-    args.push_back(label);
-  }
+  args.insert(args.end(), arguments.begin(), arguments.end());
   const ChildResult r = run_child(std::move(args));
   if (r.spawn_error == ENOENT) {
     message = failed + fmt::format("{} with matplotlib is missing (apt-get install python3-matplotlib)", plot_python);
@@ -111,6 +105,18 @@ bool plot_curves(const std::string& script, const std::string& png,
   }
   message.clear();
   return true;
+}
+
+bool plot_curves(const std::string& script, const std::string& png,
+                 const std::vector<std::pair<std::string, std::string>>& csv_and_labels, std::string& message,
+                 const std::vector<std::string>& options) {
+  std::vector<std::string> args = options;
+  args.push_back(png);
+  for (const auto& [csv, label] : csv_and_labels) {
+    args.push_back(csv);
+    args.push_back(label);
+  }
+  return run_plot_script(script, args, png, message);
 }
 
 }  // namespace cdem

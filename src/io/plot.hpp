@@ -19,6 +19,10 @@ std::string plot_curve_script();
 // `message` saying why, e.g. "out/compression/curve.png not written: /usr/bin/python3 with matplotlib
 // is missing (apt-get install python3-matplotlib)" or the script's own one-line error. An empty
 // label lets the script name the curve after its folder.
+// Runs `plot_python script arguments...`, which must write `png`; false with `message` otherwise.
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& png,
+                     std::string& message);
+
 // `options` go before png (--overlay, --title TEXT: see the script).
 bool plot_curves(const std::string& script, const std::string& png,
                  const std::vector<std::pair<std::string, std::string>>& csv_and_labels, std::string& message,

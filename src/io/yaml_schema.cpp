@@ -364,6 +364,16 @@ bool Map::get_numbers(const char* key, std::span<double> out, const Range& range
 bool Map::get(const char* key, std::array<double, 3>& out, const Range& range) { return get_numbers(key, out, range); }
 bool Map::get(const char* key, std::array<double, 2>& out, const Range& range) { return get_numbers(key, out, range); }
 
+bool Map::get(const char* key, std::vector<double>& out, const Range& range) {
+  const YAML::Node v = value(key);
+  if (!v.IsDefined()) return false;
+  if (!v.IsSequence() || v.size() == 0)
+    fail(key, fmt::format("expected a non-empty list of numbers{}{}, got {}", range.describe().empty() ? "" : " ",
+                          range.describe(), describe(v)));
+  out.assign(v.size(), 0.0);
+  return get_numbers(key, out, range);
+}
+
 bool Map::get(const char* key, Vec3& out) {
   std::array<double, 3> a{};
   if (!get(key, a)) return false;

@@ -52,6 +52,7 @@ class Document {
 
   Map root() const;
   const std::string& file() const { return file_; }
+  const YAML::Node& tree() const { return root_; }  // the parsed file with the overrides applied
 
   // Throws InputError "<where>: <key_path>: <what>"; where is "--set a.b.c" when key_path lies in
   // what an override wrote, else "file:line" from `at` (or the file alone when `at` has no line).
@@ -95,6 +96,7 @@ class Map {
   bool get(const char* key, int& out, const Range& range = Range::any());
   bool get(const char* key, std::array<double, 3>& out, const Range& range = Range::any());
   bool get(const char* key, std::array<double, 2>& out, const Range& range = Range::any());
+  bool get(const char* key, std::vector<double>& out, const Range& range = Range::any());  // a non-empty list
   bool get(const char* key, Vec3& out);
   // A string; when `choices` is not empty it must be one of them.
   bool get(const char* key, std::string& out, std::initializer_list<std::string_view> choices = {});

@@ -24,25 +24,33 @@ AssemblyOptions assembly_options(const SpecimenConfig& s) {
   return o;
 }
 
-SpecimenBuild build_specimen(const Case& c) {
-  SpecimenBuild b;
-  AssemblyOptions options = assembly_options(c.specimen);
-  SpherePacking packing;
-  auto t0 = Clock::now();
+SpecimenPacking pack_specimen(const Case& c) {
+  SpecimenPacking p;
+  p.options = assembly_options(c.specimen);
+  const auto t0 = Clock::now();
   if (c.specimen.shape == "packing") {
-    packing = read_packing_csv(c.specimen.file);
-    b.seconds.emplace_back("read_packing", seconds_since(t0));
+    p.packing = read_packing_csv(c.specimen.file);
+    p.seconds.emplace_back("read_packing", seconds_since(t0));
   } else {
-    MeshedPacking m = pack_meshed_specimen(c.specimen, b.seconds);
-    packing = std::move(m.packing);
-    options.specimen_volume = m.volume;
-    options.surface_distance = std::move(m.surface_distance);
-    b.packing_stages = std::move(m.stats.stages);
+    MeshedPacking m = pack_meshed_specimen(c.specimen, p.seconds);
+    p.packing = std::move(m.packing);
+    p.options.specimen_volume = m.volume;
+    p.options.surface_distance = std::move(m.surface_distance);
+    p.packing_stages = std::move(m.stats.stages);
   }
-  t0 = Clock::now();
-  b.assembly = assemble(packing, c.material, options);
+  return p;
+}
+
+SpecimenBuild assemble_specimen(const SpecimenPacking& p, const Material& material) {
+  SpecimenBuild b;
+  b.seconds = p.seconds;
+  b.packing_stages = p.packing_stages;
+  const auto t0 = Clock::now();
+  b.assembly = assemble(p.packing, material, p.options);
   b.seconds.emplace_back("assembly", seconds_since(t0));
   return b;
 }
+
+SpecimenBuild build_specimen(const Case& c) { return assemble_specimen(pack_specimen(c), c.material); }
 
 }  // namespace cdem

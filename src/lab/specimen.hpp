@@ -19,7 +19,18 @@ struct SpecimenBuild {
 
 AssemblyOptions assembly_options(const SpecimenConfig& specimen);
 
+// The packing of a case before any material enters: what a calibration builds once and links again
+// for each set of parameters.
+struct SpecimenPacking {
+  SpherePacking packing;
+  AssemblyOptions options;                              // with the mesh's volume and surface distances
+  std::vector<std::pair<std::string, double>> seconds;  // wall time of each stage, in order
+  std::vector<PackingStage> packing_stages;
+};
+
 // Throws InputError for bad geometry or packing input.
-SpecimenBuild build_specimen(const Case& c);
+SpecimenPacking pack_specimen(const Case& c);
+SpecimenBuild assemble_specimen(const SpecimenPacking& packing, const Material& material);
+SpecimenBuild build_specimen(const Case& c);  // pack_specimen, then assemble_specimen
 
 }  // namespace cdem

@@ -1,5 +1,7 @@
 // A specimen between two DE platens moving along x at opposite velocities (MODEL.md 2).
 #pragma once
+#include <string>
+
 #include "assembly/assembly.hpp"
 #include "io/case.hpp"
 #include "solver/simulation.hpp"
@@ -9,6 +11,8 @@ namespace cdem {
 enum class LoadDirection { compression, tension };
 
 enum class TestKind { compression, tension, elastic };
+TestKind test_kind(const std::string& name);  // "compression" | "tension" | "elastic"
+const char* to_string(TestKind kind);
 inline LoadDirection direction_of(TestKind kind) {
   return kind == TestKind::tension ? LoadDirection::tension : LoadDirection::compression;
 }

@@ -44,7 +44,8 @@ UniaxialTest::UniaxialTest(const Assembly& a, const Case& c, TestKind kind)
       rate_(cdem::strain_rate(c, a, kind)),
       ramp_time_(c.test.initial_velocity_field ? 0.0 : c.test.ramp_strain / rate_),
       max_strain_(kind == TestKind::elastic ? c.test.elastic_max_strain : c.test.max_strain),
-      post_peak_ratio_(c.test.post_peak_stress_ratio),
+      post_peak_ratio_(kind == TestKind::tension ? c.test.post_peak_stress_ratio_tension.value_or(c.test.post_peak_stress_ratio)
+                                                 : c.test.post_peak_stress_ratio),
       row_every_(c.output.curve_every_strain),
       vtk_every_(c.output.vtk_every_strain),
       elastic_window_(kind == TestKind::elastic ? c.test.elastic_test_window : c.test.elastic_window),

@@ -19,8 +19,6 @@
 
 namespace cdem {
 
-TestKind test_kind(const std::string& name);  // "compression" | "tension" | "elastic"
-const char* to_string(TestKind kind);
 
 // One row of the curve. Strains and stress are positive in the loading sense (compression positive in
 // the compression test, tension positive in the tension test), so lateral strains are negative in both.

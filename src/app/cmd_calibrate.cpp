@@ -1,0 +1,131 @@
+// cdem calibrate CASE.yaml -o DIR: the local parameters for the case's targets (DESIGN.md "Command
+// line", "Output files"): DIR/calibration.json, DIR/calibrated.yaml, DIR/report.md,
+// DIR/elastic_fit.png, DIR/curves.png, and DIR/evaluations/ (every test, for --resume).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "calibration/calibrate.hpp"
+#include "calibration/evaluator.hpp"
+#include "calibration/report.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case.hpp"
+#include "io/case_writer.hpp"
+#include "io/plot.hpp"
+#include "lab/specimen.hpp"
+
+namespace cdem {
+
+namespace {
+
+struct CalibrateOptions {
+  std::string file, out_dir;
+  bool resume = false;
+  CommonOptions common;
+};
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// What identifies the calibration's tests: the program, the case text, the overrides and any
+// specimen file; the material of each test is added by the evaluator.
+std::string identity(const CalibrateOptions& o, const Case& c) {
+  std::string text = "cdem " CDEM_VERSION "\n";
+  text += read_bytes(o.file);
+  for (const auto& s : o.common.overrides) text.append("\n--set ").append(s);
+  if (!c.specimen.file.empty()) text.append("\n").append(read_bytes(c.specimen.file));
+  return text;
+}
+
+void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const Evaluator& ev) {
+  const std::string& dir = o.out_dir;
+  write_file_atomically(dir + "/calibration.json", calibration_json(r).dump(2) + "\n");
+  write_file_atomically(dir + "/report.md", calibration_markdown(r));
+  const std::string header = fmt::format(
+      "Written by cdem calibrate {} -o {}{}.\n{}\nRun it: cdem run {}/calibrated.yaml -o OUT (it reproduces calibration.json's "
+      "achieved values).",
+      o.file, dir, o.common.overrides.empty() ? "" : " with --set overrides",
+      r.outcome.converged ? fmt::format("The stages run ({}) met their targets within tolerance.", fmt::join(r.c.calibration.stages, ", "))
+                          : "NOT CONVERGED: " + r.outcome.stopped,
+      dir);
+  write_file_atomically(dir + "/calibrated.yaml", case_with_material(o.file, o.common.overrides, r.outcome.material,
+                                                                     {"elastic", "compression", "tension"}, header));
+  std::string message;
+  const std::string scripts = std::filesystem::path(plot_curve_script()).parent_path().string();
+  if (!r.outcome.identification.empty() &&
+      !run_plot_script(scripts + "/plot_elastic_fit.py", {dir + "/calibration.json", dir + "/elastic_fit.png"},
+                       dir + "/elastic_fit.png", message))
+    fmt::print(stderr, "calibrate: warning: {}\n", message);
+  // The final compression and tension curves: the evaluations of the final material.
+  std::vector<std::pair<std::string, std::string>> curves;
+  for (TestKind kind : {TestKind::compression, TestKind::tension})
+    for (auto it = r.evaluations.rbegin(); it != r.evaluations.rend(); ++it)
+      if (it->kind == kind && material_json(it->material) == material_json(r.outcome.material)) {
+        curves.emplace_back(ev.curve_path(*it), to_string(kind));
+        break;
+      }
+  if (!curves.empty() && !plot_curves(plot_curve_script(), dir + "/curves.png", curves, message))
+    fmt::print(stderr, "calibrate: warning: {}\n", message);
+}
+
+void run_calibration(const CalibrateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Case c = load_case(o.file, o.common.overrides);
+  const CalibrationTargets targets = calibration_targets(c);
+  ensure_directory(o.out_dir);
+  if (!o.resume) std::filesystem::remove_all(o.out_dir + "/evaluations");  // a new calibration: no stale tests
+  SpecimenPacking packing = pack_specimen(c);
+  fmt::print(stderr, "calibrate: specimen of {} DEs; stages {}; G_F target {:.4g} J/m2{}\n", packing.packing.size(),
+             fmt::join(c.calibration.stages, ", "), targets.fracture_energy,
+             targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");
+  Evaluator ev(c, std::move(packing), o.out_dir, identity(o, c), c.calibration.max_runs, o.resume);
+  CalibrationOutcome outcome;
+  std::string failure;
+  try {
+    outcome = calibrate(ev, targets, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
+  } catch (const RunError& e) {
+    outcome.stopped = e.what();
+    failure = e.what();
+    if (!ev.evaluations().empty()) outcome.material = ev.evaluations().back().material;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall};
+  write_outputs(o, record, ev);
+  fmt::print("{}", calibration_table(record));
+  fmt::print("calibrate: {} tests in {:.0f} s -> {}/calibration.json, calibrated.yaml, report.md\n", ev.evaluations().size(),
+             wall, o.out_dir);
+  if (!failure.empty()) throw RunError(failure);
+  if (!outcome.converged)
+    throw RunError(fmt::format("{}; the best point so far is in {}/calibration.json (continue with --resume after raising "
+                               "calibration.max_runs)", outcome.stopped, o.out_dir));
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto opt = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Identify the local parameters (alpha, beta, gamma, E, nu of Eq. 2, "
+                                                  "T, zeta, C0, eta) for the case's targets: writes DIR/calibration.json, "
+                                                  "DIR/calibrated.yaml and DIR/report.md");
+  cmd->add_option("CASE.yaml", opt->file, "Case file with a targets section (and optionally a calibration section)")
+      ->required();
+  cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
+  cmd->add_flag("--resume", opt->resume, "Reuse the tests already run in DIR/evaluations (the same parameters result)");
+  add_common_options(*cmd, opt->common);
+  cmd->callback([opt] {
+    apply_threads(opt->common);
+    run_calibration(*opt);
+  });
+}
+
+}  // namespace cdem

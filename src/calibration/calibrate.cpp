@@ -1,0 +1,261 @@
+#include "calibration/calibrate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "calibration/monotone_root.hpp"
+#include "core/error.hpp"
+#include "lab/uniaxial_test.hpp"
+
+namespace cdem {
+
+CalibrationTargets calibration_targets(const Case& c) {
+  std::vector<std::string> missing;
+  const TargetsConfig& t = c.targets;
+  for (const auto& [name, value] : {std::pair{"young_modulus", t.young_modulus}, std::pair{"poisson_ratio", t.poisson_ratio},
+                                    std::pair{"compressive_strength", t.compressive_strength},
+                                    std::pair{"tensile_strength", t.tensile_strength}})
+    if (!value) missing.push_back(std::string("targets.") + name);
+  if (!missing.empty()) {
+    std::string list;
+    for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+    throw InputError(fmt::format("{}: calibrate needs {} (Pa, -, Pa, Pa: the measured E, nu, fc, ft); add them to the "
+                                 "targets section", c.file, list));
+  }
+  CalibrationTargets out;
+  out.young_modulus = *t.young_modulus;
+  out.poisson_ratio = *t.poisson_ratio;
+  out.compressive_strength = *t.compressive_strength;
+  out.tensile_strength = *t.tensile_strength;
+  if (t.fracture_energy) {
+    out.fracture_energy = *t.fracture_energy;
+  } else {
+    // fib Model Code 2010, Eq. 5.1-9: G_F = 73 fcm^0.18 (N/m, fcm in MPa).
+    out.fracture_energy = 73 * std::pow(out.compressive_strength * 1e-6, 0.18);
+    out.fracture_energy_estimated = true;
+  }
+  out.ductility_D05 = t.ductility_D05;
+  out.peak_strain = t.peak_strain;
+  return out;
+}
+
+namespace {
+
+std::string signed_error(double value, double target) { return fmt::format("{:+.2f} %", 100 * (value - target) / target); }
+
+bool within(double value, double target, double tolerance) { return std::abs(value - target) <= tolerance * std::abs(target); }
+
+class Calibration {
+ public:
+  Calibration(Evaluator& ev, const CalibrationTargets& t, const CalibrationLog& log)
+      : ev_(ev), t_(t), cfg_(ev.base().calibration), log_(log), m_(ev.base().material) {}
+
+  CalibrationOutcome run() {
+    const auto has = [&](const char* s) { return std::find(cfg_.stages.begin(), cfg_.stages.end(), s) != cfg_.stages.end(); };
+    try {
+      if (has("elastic")) elastic_stage();
+      if (has("strength")) strength_stage();
+      if (has("ductility")) {
+        if (!t_.ductility_D05)
+          throw InputError(fmt::format("{}: calibration.stages has ductility but targets.ductility_D05 is missing",
+                                       ev_.base().file));
+        ductility_stage();
+      }
+      // The three tests at the final parameters (read back when a stage ended on them).
+      test("final", TestKind::elastic, strength_parameters());
+      test("final", TestKind::compression, strength_parameters());
+      test("final", TestKind::tension, strength_parameters());
+      out_.converged = true;
+    } catch (const RunCapReached& e) {
+      out_.stopped = e.what();
+    }
+    out_.material = m_;
+    return out_;
+  }
+
+ private:
+  Measured test(const std::string& stage, TestKind kind, const std::string& parameters) {
+    const Evaluation e = ev_.run(stage, m_, kind);
+    const Measured& r = e.measured;
+    std::string result;
+    switch (kind) {
+      case TestKind::elastic:
+        result = fmt::format("E {:.4g} GPa ({}), nu {:.4f} ({})", r.young_modulus * 1e-9,
+                             signed_error(r.young_modulus, t_.young_modulus), r.poisson_ratio,
+                             signed_error(r.poisson_ratio, t_.poisson_ratio));
+        out_.elastic = r;
+        break;
+      case TestKind::tension:
+        result = fmt::format("ft {:.4g} MPa ({}), G_F {:.4g} J/m2 ({})", r.peak_stress * 1e-6,
+                             signed_error(r.peak_stress, t_.tensile_strength), r.fracture_energy.value_or(0),
+                             signed_error(r.fracture_energy.value_or(0), t_.fracture_energy));
+        out_.tension = r;
+        break;
+      case TestKind::compression:
+        result = fmt::format("fc {:.4g} MPa ({})", r.peak_stress * 1e-6, signed_error(r.peak_stress, t_.compressive_strength));
+        if (r.ductility_D05)
+          result += fmt::format(", D0.5 {:.3g}e-3{}", *r.ductility_D05 * 1e3,
+                                t_.ductility_D05 ? fmt::format(" ({})", signed_error(*r.ductility_D05, *t_.ductility_D05)) : "");
+        out_.compression = r;
+        break;
+    }
+    log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{})", ev_.evaluations().size(), stage,
+                     to_string(kind), parameters, result, e.wall_seconds, e.reused ? ", kept from an earlier run" : ""));
+    return r;
+  }
+
+  // Root finding on one parameter of m_, the unreachable ones reported as bad input (the targets).
+  double solve(RootProblem p, const std::function<double(double)>& f) {
+    try {
+      return find_monotone_root(p, f).best.x;
+    } catch (const RootError& e) {
+      if (e.unreachable()) throw InputError(fmt::format("{}: {}", ev_.base().file, e.what()));
+      throw RunError(e.what());
+    }
+  }
+
+  void elastic_stage() {
+    // Fig. 8: Kn = E Sint / D, Ks = kappa Kn, at the target modulus, with the case's MTL.
+    Material base = m_;
+    base.young_modulus = t_.young_modulus;
+    base.poisson_ratio = t_.poisson_ratio;
+    out_.identification.clear();
+    for (double kappa : cfg_.stiffness_ratios) {
+      m_ = base;
+      m_.stiffness_ratio = kappa;
+      const Measured r = test("identify", TestKind::elastic, fmt::format("Ks/Kn = {:g}", kappa));
+      out_.identification.push_back({kappa, r.young_modulus, r.poisson_ratio});
+    }
+    out_.elastic_fit = fit_micro_macro(out_.identification, t_.young_modulus);
+    double nu_low = INFINITY, nu_high = -INFINITY;
+    for (const auto& p : out_.identification) nu_low = std::min(nu_low, p.poisson_ratio), nu_high = std::max(nu_high, p.poisson_ratio);
+    if (!(t_.poisson_ratio >= nu_low && t_.poisson_ratio <= nu_high))
+      throw InputError(fmt::format("{}: targets.poisson_ratio = {:g} is out of reach: elastic tests at Ks/Kn from {:g} to "
+                                   "{:g} gave nu from {:.4f} to {:.4f} on this packing",
+                                   ev_.base().file, t_.poisson_ratio, cfg_.stiffness_ratios.front(),
+                                   cfg_.stiffness_ratios.back(), nu_low, nu_high));
+    m_ = base;
+    m_.micro_macro = out_.elastic_fit.coefficients;
+    m_.stiffness_ratio.reset();
+    // nu depends on Ks/Kn only, so on the input nu of Eq. 2; E is proportional to the input modulus at a
+    // given Ks/Kn: nu is found first, each test also rescaling the modulus for the next.
+    const auto describe = [&] {
+      return fmt::format("E_in {:.5g} GPa, nu_in {:.5f}, alpha {:.4f}, beta {:.4f}, gamma {:.4f}", m_.young_modulus * 1e-9,
+                         m_.poisson_ratio, m_.micro_macro.alpha, m_.micro_macro.beta, m_.micro_macro.gamma);
+    };
+    double modulus = t_.young_modulus;
+    RootProblem p{"material.poisson_ratio", "nu", t_.poisson_ratio, 0.0, 0.999 / m_.micro_macro.alpha, t_.poisson_ratio,
+                  cfg_.tolerance_poisson_ratio, 8, true};
+    m_.poisson_ratio = solve(p, [&](double nu) {
+      m_.poisson_ratio = nu;
+      m_.young_modulus = modulus;
+      const Measured r = test("elastic", TestKind::elastic, describe());
+      modulus *= t_.young_modulus / r.young_modulus;
+      return r.poisson_ratio;
+    });
+    for (int k = 0; k < 4; ++k) {
+      m_.young_modulus = modulus;
+      const Measured r = test("elastic", TestKind::elastic, describe());
+      if (within(r.young_modulus, t_.young_modulus, cfg_.tolerance_young_modulus) &&
+          within(r.poisson_ratio, t_.poisson_ratio, cfg_.tolerance_poisson_ratio))
+        return;
+      modulus *= t_.young_modulus / r.young_modulus;
+    }
+    throw RunError(fmt::format("the elastic stage did not meet E and nu within {:g} % and {:g} % in 4 corrections of the "
+                               "input modulus: the response is too noisy for the tolerances; loosen them",
+                               100 * cfg_.tolerance_young_modulus, 100 * cfg_.tolerance_poisson_ratio));
+  }
+
+  std::string strength_parameters() const {
+    return fmt::format("T {:.4g} MPa, zeta {:.4g}, C0 {:.4g} MPa, eta {:.4g}", m_.tension_cutoff * 1e-6, m_.softening,
+                       m_.cohesion * 1e-6, m_.mtl.eta);
+  }
+
+  // ft from T (proportional), then G_F from zeta, alternately, at the current C0 and eta.
+  void tension_parameters() {
+    for (int round = 0; round < 4; ++round) {
+      m_.tension_cutoff = solve({"material.tension_cutoff", "ft", t_.tensile_strength, cfg_.bounds_tension_cutoff[0],
+                                 cfg_.bounds_tension_cutoff[1], m_.tension_cutoff, cfg_.tolerance_tensile_strength, 8, true},
+                                [&](double x) {
+                                  m_.tension_cutoff = x;
+                                  return test("strength", TestKind::tension, strength_parameters()).peak_stress;
+                                });
+      m_.softening = solve({"material.softening", "G_F", t_.fracture_energy, cfg_.bounds_softening[0],
+                            cfg_.bounds_softening[1], m_.softening, cfg_.tolerance_fracture_energy, 8, true},
+                           [&](double x) {
+                             m_.softening = x;
+                             const Measured r = test("strength", TestKind::tension, strength_parameters());
+                             if (!r.fracture_energy)
+                               throw RunError("a tension test ended before its peak: no fracture energy (raise test.stop.max_strain)");
+                             return *r.fracture_energy;
+                           });
+      const Measured r = test("strength", TestKind::tension, strength_parameters());
+      if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength) && r.fracture_energy &&
+          within(*r.fracture_energy, t_.fracture_energy, cfg_.tolerance_fracture_energy))
+        return;
+    }
+    throw RunError("T and zeta did not meet ft and G_F together in 4 rounds: loosen calibration.tolerance");
+  }
+
+  double compressive_strength(const std::string& stage) {
+    return solve({"material.cohesion", "fc", t_.compressive_strength, cfg_.bounds_cohesion[0], cfg_.bounds_cohesion[1],
+                  m_.cohesion, cfg_.tolerance_compressive_strength, 8, true},
+                 [&](double x) {
+                   m_.cohesion = x;
+                   return test(stage, TestKind::compression, strength_parameters()).peak_stress;
+                 });
+  }
+
+  // Tension, then C0 from compression, until ft still holds with the new C0.
+  void strength_stage() {
+    for (int round = 0; round < 3; ++round) {
+      tension_parameters();
+      m_.cohesion = compressive_strength("strength");
+      const Measured r = test("strength", TestKind::tension, strength_parameters());
+      if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength)) return;
+    }
+    throw RunError("C0 and T did not meet fc and ft together in 3 rounds: loosen calibration.tolerance");
+  }
+
+  // eta for D0.5, C0 again for fc; then T and zeta again if ft moved.
+  void ductility_stage() {
+    for (int round = 0; round < 3; ++round) {
+      m_.mtl.eta = solve({"material.mtl.eta", "D0.5", *t_.ductility_D05, cfg_.bounds_eta[0], cfg_.bounds_eta[1], m_.mtl.eta,
+                          cfg_.tolerance_ductility_D05, 8, true},
+                         [&](double x) {
+                           m_.mtl.eta = x;
+                           const Measured r = test("ductility", TestKind::compression, strength_parameters());
+                           if (!r.ductility_D05)
+                             throw RunError("a compression test stopped before its stress fell to half the peak: no D0.5 "
+                                            "(raise test.stop.max_strain)");
+                           return *r.ductility_D05;
+                         });
+      m_.cohesion = compressive_strength("ductility");
+      const Measured c = test("ductility", TestKind::compression, strength_parameters());
+      const Measured t = test("ductility", TestKind::tension, strength_parameters());
+      const bool ft_ok = within(t.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength);
+      if (!ft_ok) tension_parameters();
+      if (ft_ok && c.ductility_D05 && within(*c.ductility_D05, *t_.ductility_D05, cfg_.tolerance_ductility_D05) &&
+          within(c.peak_stress, t_.compressive_strength, cfg_.tolerance_compressive_strength))
+        return;
+    }
+    throw RunError("eta, C0 and T did not meet D0.5, fc and ft together in 3 rounds: loosen calibration.tolerance");
+  }
+
+  Evaluator& ev_;
+  const CalibrationTargets& t_;
+  const CalibrationConfig& cfg_;
+  const CalibrationLog& log_;
+  Material m_;
+  CalibrationOutcome out_;
+};
+
+}  // namespace
+
+CalibrationOutcome calibrate(Evaluator& evaluator, const CalibrationTargets& targets, const CalibrationLog& log) {
+  return Calibration(evaluator, targets, log).run();
+}
+
+}  // namespace cdem

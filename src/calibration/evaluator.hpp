@@ -1,0 +1,74 @@
+// The virtual tests of a calibration: one specimen packed once, linked again for each set of local
+// parameters, each test run in-process by the lab (UniaxialTest). Every evaluation is kept in
+// DIR/evaluations/<key>.json, the key a fingerprint of the case, the test and every material value,
+// so that a resumed calibration reads back what it already ran and takes the same path, bit for bit.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/case.hpp"
+#include "lab/specimen.hpp"
+#include "lab/uniaxial_setup.hpp"
+
+namespace cdem {
+
+// What a calibration reads of a test.
+struct Measured {
+  double young_modulus = 0, poisson_ratio = 0;  // Pa, -
+  double peak_stress = 0, peak_strain = 0;      // Pa, -
+  std::optional<double> ductility_D05;          // compression
+  std::optional<double> fracture_energy;        // tension, J/m^2
+  std::uint64_t steps = 0;
+  bool quasi_static = true;
+};
+
+struct Evaluation {
+  std::string stage;   // identification, elastic, strength, ductility
+  TestKind kind = TestKind::elastic;
+  Material material;
+  Measured measured;
+  double wall_seconds = 0;  // of the run that computed it (also when read back)
+  bool reused = false;      // read back from an earlier run of the calibration
+  std::string key;
+};
+
+// The cap on the number of tests was reached.
+class RunCapReached : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Evaluator {
+ public:
+  // `identity` is the text that identifies the case (program version, case text, overrides).
+  Evaluator(const Case& base, SpecimenPacking packing, std::string out_dir, std::string identity, int max_runs,
+            bool resume);
+
+  // Runs (or reads back) the test of `kind` with `material`; throws RunCapReached beyond max_runs.
+  Evaluation run(const std::string& stage, const Material& material, TestKind kind);
+  // The curve.csv of an evaluation (DESIGN.md's columns).
+  std::string curve_path(const Evaluation& e) const { return dir_ + "/" + e.key + ".curve.csv"; }
+
+  const std::vector<Evaluation>& evaluations() const { return done_; }
+  const Case& base() const { return base_; }
+  const SpecimenPacking& packing() const { return packing_; }
+
+ private:
+  Case base_;
+  SpecimenPacking packing_;
+  std::string dir_, identity_;
+  int max_runs_;
+  bool resume_;
+  std::vector<Evaluation> done_;
+};
+
+// Every value of a material (JSON numbers round-trip exactly), for keys and for calibration.json.
+nlohmann::ordered_json material_json(const Material& m);
+nlohmann::ordered_json measured_json(const Measured& m);
+
+}  // namespace cdem
