@@ -3,21 +3,19 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <clocale>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 #include <gmsh.h>
-#include <omp.h>
 
 #include "core/error.hpp"
+#include "geometry/gmsh_session.hpp"
 #include "geometry/mesh_topology.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -43,78 +41,6 @@ namespace {
 constexpr double kTetsPerCube = 6;
 constexpr double kMaxTets = 2e7;
 
-// The one Gmsh session of the process. Gmsh keeps global state and, after an exception inside
-// it, stays "busy" and silently ignores every later call until finalised: so each session
-// initialises it and finalises it, whatever happens in between. gmsh::initialize also sets the
-// calling thread's OpenMP thread count to 1 and the locale from the environment: both restored.
-class GmshSession {
- public:
-  GmshSession()
-      : lock_(mutex()),
-        omp_threads_(omp_get_max_threads()),
-        omp_dynamic_(omp_get_dynamic()),
-        locale_(current_locale()) {
-    try {
-      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-      initialized_ = true;
-      gmsh::option::setNumber("General.Terminal", 0);
-    } catch (...) {
-      close();
-      throw;
-    }
-  }
-  ~GmshSession() { close(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  static std::string current_locale() {
-    const char* l = std::setlocale(LC_ALL, nullptr);
-    return l != nullptr ? l : "C";
-  }
-  void close() noexcept {
-    if (initialized_) {
-      initialized_ = false;
-      try {
-        gmsh::finalize();
-      } catch (...) {  // nothing sensible to do: the session is over either way
-      }
-    }
-    omp_set_num_threads(omp_threads_);
-    omp_set_dynamic(omp_dynamic_);
-    std::setlocale(LC_ALL, locale_.c_str());
-  }
-
-  std::lock_guard<std::mutex> lock_;
-  int omp_threads_;
-  int omp_dynamic_;
-  std::string locale_;
-  bool initialized_ = false;
-};
-
-// Runs f, turning what Gmsh throws (a std::string in Gmsh 4.8) into InputError (a user file)
-// or RunError (a built-in shape: Gmsh failed on a geometry it should handle).
-template <class F>
-auto gmsh_call(const std::string& source, bool user_input, const char* what, F&& f) -> decltype(f()) {
-  auto fail = [&](const std::string& message) {
-    const std::string text = fmt::format("{}: Gmsh failed while {}: {}", source, what, message);
-    if (user_input) throw InputError(text + " (fix the file, or open it in Gmsh to see where it fails)");
-    throw RunError(text);
-  };
-  try {
-    return f();
-  } catch (const std::string& message) {
-    fail(message);
-  } catch (const char* message) {
-    fail(message);
-  }
-  throw RunError("unreachable");  // fail() always throws
-}
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -136,23 +62,6 @@ void check_tet_count(const SpecimenConfig& s, double volume, double h) {
     throw InputError(fmt::format("{}: an element size of {:.4g} m would make about {:.3g} tetrahedra (the limit is "
                                  "{:.3g}): give a larger specimen.element_size or a smaller specimen.tets_per_width",
                                  size_key(s), h, estimate, kMaxTets));
-}
-
-// The options of every meshing, set after any file is read so that they override its own.
-void set_mesh_options() {
-  gmsh::option::setNumber("General.NumThreads", 1);
-  gmsh::option::setNumber("Mesh.RandomSeed", 1);
-  gmsh::option::setNumber("Mesh.Algorithm", 6);    // 2D: Frontal-Delaunay
-  // 3D: Delaunay. HXT (10) is 2-3 times faster but, in Gmsh 4.8, not reproducible even on one thread.
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
-  gmsh::option::setNumber("Mesh.Optimize", 1);
-  gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
-  gmsh::option::setNumber("Mesh.ElementOrder", 1);
-  gmsh::option::setNumber("Mesh.RecombineAll", 0);
-  gmsh::option::setNumber("Mesh.Recombine3DAll", 0);
-  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFactor", 1);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
 }
 
 // Refuses volume elements other than linear tetrahedra (they would leave holes in the volume).
@@ -177,37 +86,12 @@ void refuse_other_volume_elements(const std::string& source) {
 TetMesh extract_tets(const std::string& source) {
   std::vector<std::size_t> element_tags, element_nodes;
   gmsh::model::mesh::getElementsByType(4, element_tags, element_nodes);
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coord, parametric;
-  gmsh::model::mesh::getNodes(node_tags, coord, parametric, -1, -1, false, false);
-
-  std::vector<std::size_t> used = element_nodes;
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  if (used.size() > std::numeric_limits<std::uint32_t>::max())
-    throw InputError(fmt::format("{}: the mesh has {} nodes, more than 2^32 - 1", source, used.size()));
-
-  std::vector<std::pair<std::size_t, std::size_t>> position(node_tags.size());  // tag, index in coord
-  for (std::size_t i = 0; i < node_tags.size(); ++i) position[i] = {node_tags[i], i};
-  std::sort(position.begin(), position.end());
-
   TetMesh mesh;
-  mesh.nodes.resize(used.size());
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    const auto it = std::lower_bound(position.begin(), position.end(), std::pair<std::size_t, std::size_t>{used[i], 0});
-    if (it == position.end() || it->first != used[i])
-      throw InputError(fmt::format("{}: a tetrahedron refers to node {}, which the file does not define", source, used[i]));
-    const std::size_t k = 3 * it->second;
-    mesh.nodes[i] = {coord[k], coord[k + 1], coord[k + 2]};
-  }
-  const std::size_t n_tets = element_tags.size();
-  mesh.tets.resize(n_tets);
-  for (std::size_t t = 0; t < n_tets; ++t) {
+  mesh.nodes = renumber_nodes(element_nodes, source);
+  mesh.tets.resize(element_tags.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     auto& tet = mesh.tets[t];
-    for (std::size_t j = 0; j < 4; ++j) {
-      const std::size_t tag = element_nodes[4 * t + j];
-      tet[j] = static_cast<std::uint32_t>(std::lower_bound(used.begin(), used.end(), tag) - used.begin());
-    }
+    for (std::size_t j = 0; j < 4; ++j) tet[j] = static_cast<std::uint32_t>(element_nodes[4 * t + j]);
     if (tet_volume(mesh, t) < 0) std::swap(tet[2], tet[3]);
   }
   return mesh;
