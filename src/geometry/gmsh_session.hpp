@@ -1,4 +1,5 @@
-// The geometry stage's access to Gmsh: one session at a time, Gmsh's exceptions turned into cdem's.
+// The geometry stage's access to Gmsh, shared by the volume mesher (mesher.cpp) and the true
+// surface (cad_surface.cpp): one session at a time, Gmsh's exceptions turned into cdem's.
 #pragma once
 #include <mutex>
 #include <string>
@@ -52,8 +53,8 @@ auto gmsh_call(const std::string& source, bool user_input, const char* what, F&&
   throw RunError("unreachable");  // fail() always throws
 }
 
-// The options of every meshing (one thread, fixed seed, linear simplices), set after any file is
-// read so that they override its own.
+// The options of every meshing (one thread, fixed seed, linear simplices, no size from curvature:
+// the true surface sets its sizes itself), set after any file is read so that they override its own.
 void set_mesh_options();
 
 // The nodes that `element_nodes` (Gmsh node tags, of the current model's mesh) refer to,

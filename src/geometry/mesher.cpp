@@ -15,6 +15,7 @@
 #include <gmsh.h>
 
 #include "core/error.hpp"
+#include "geometry/cad_surface.hpp"
 #include "geometry/gmsh_session.hpp"
 #include "geometry/mesh_topology.hpp"
 
@@ -40,6 +41,11 @@ namespace {
 // estimated above kMaxTets is refused before meshing starts.
 constexpr double kTetsPerCube = 6;
 constexpr double kMaxTets = 2e7;
+// The true surface is sized to depart from the CAD by this fraction of the mean edge L. Gmsh's
+// triangles run a little longer than asked: 1.2e-3 L measured on the cylinder and the holed plate
+// (tests/geometry/test_cad_surface.cpp), under 1 % of the packing's mean radius L / 8, small
+// beside the 5 % that a sphere may cross the surface by.
+constexpr double kSurfaceDeviation = 0.8e-3;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -143,11 +149,22 @@ TetMesh mesh_box_structured(const std::array<double, 3>& size, double h, const s
   });
 }
 
+// The tets of the current model at size h and, with `with_surface`, its true surface.
+MeshedGeometry mesh_volume_and_surface(double h, const std::string& source, bool user_input, bool with_surface) {
+  MeshedGeometry g;
+  g.mesh = mesh_model(h, source, user_input);
+  check_tet_mesh(g.mesh, source);
+  if (with_surface)
+    g.true_surface = mesh_true_surface(h, kSurfaceDeviation * mean_edge_length(g.mesh), source, user_input);
+  return g;
+}
+
 std::string box_source(const SpecimenConfig& s) {
   return fmt::format("specimen (box {} x {} x {} m)", s.size[0], s.size[1], s.size[2]);
 }
 
-TetMesh mesh_box(const SpecimenConfig& s) {
+// The box's faces are planes: its tet mesh's boundary is its surface (no true surface).
+MeshedGeometry mesh_box(const SpecimenConfig& s) {
   for (double v : s.size) require_positive(v, "specimen.size", "length for each of x, y, z");
   const double h = target_element_size(s, std::min(s.size[1], s.size[2]));
   check_tet_count(s, s.size[0] * s.size[1] * s.size[2], h);
@@ -158,12 +175,13 @@ TetMesh mesh_box(const SpecimenConfig& s) {
     gmsh::model::occ::addBox(0, 0, 0, s.size[0], s.size[1], s.size[2]);
     gmsh::model::occ::synchronize();
   });
-  TetMesh mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  MeshedGeometry g;
+  g.mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
+  check_tet_mesh(g.mesh, source);
+  return g;
 }
 
-TetMesh mesh_cylinder(const SpecimenConfig& s) {
+MeshedGeometry mesh_cylinder(const SpecimenConfig& s, bool with_surface) {
   require_positive(s.diameter, "specimen.diameter", "diameter");
   require_positive(s.height, "specimen.height", "height");
   const double h = target_element_size(s, s.diameter);
@@ -175,13 +193,11 @@ TetMesh mesh_cylinder(const SpecimenConfig& s) {
     gmsh::model::occ::addCylinder(0, 0, 0, s.height, 0, 0, s.diameter / 2);
     gmsh::model::occ::synchronize();
   });
-  TetMesh mesh = mesh_model(h, source, false);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  return mesh_volume_and_surface(h, source, false, with_surface);
 }
 
 // A .geo or STEP file: read, measured, meshed.
-TetMesh mesh_geometry_file(const SpecimenConfig& s, const std::string& source, bool step) {
+MeshedGeometry mesh_geometry_file(const SpecimenConfig& s, const std::string& source, bool step, bool with_surface) {
   GmshSession session;
   double width = 0, volume = 0;
   gmsh_call(source, true, "reading the geometry", [&] {
@@ -217,15 +233,14 @@ TetMesh mesh_geometry_file(const SpecimenConfig& s, const std::string& source, b
   });
   const double h = target_element_size(s, width);
   check_tet_count(s, volume, h);
-  TetMesh mesh = mesh_model(h, source, true);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  return mesh_volume_and_surface(h, source, true, with_surface);
 }
 
-// An existing .msh: read as it is.
-TetMesh read_mesh_file(const SpecimenConfig& s, const std::string& source) {
+// An existing .msh: read as it is. Without the CAD, its boundary is its surface.
+MeshedGeometry read_mesh_file(const SpecimenConfig& s, const std::string& source) {
   GmshSession session;
-  TetMesh mesh = gmsh_call(source, true, "reading the mesh", [&] {
+  MeshedGeometry g;
+  g.mesh = gmsh_call(source, true, "reading the mesh", [&] {
     gmsh::open(s.file);
     refuse_other_volume_elements(source);
     TetMesh m = extract_tets(source);
@@ -238,11 +253,11 @@ TetMesh read_mesh_file(const SpecimenConfig& s, const std::string& source) {
     }
     return m;
   });
-  check_tet_mesh(mesh, source);
-  return mesh;
+  check_tet_mesh(g.mesh, source);
+  return g;
 }
 
-TetMesh mesh_file(const SpecimenConfig& s) {
+MeshedGeometry mesh_file(const SpecimenConfig& s, bool with_surface) {
   if (s.file.empty()) throw InputError("specimen.file: shape 'mesh' needs a file (.geo, .step, .stp or .msh)");
   const std::string source = fmt::format("specimen.file '{}'", s.file);
   const std::string ext = lower(std::filesystem::path(s.file).extension().string());
@@ -253,7 +268,16 @@ TetMesh mesh_file(const SpecimenConfig& s) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(s.file, ec) || !std::ifstream(s.file))
     throw InputError(fmt::format("{}: cannot read the file (no such file, or not readable)", source));
-  return ext == ".msh" ? read_mesh_file(s, source) : mesh_geometry_file(s, source, ext != ".geo");
+  return ext == ".msh" ? read_mesh_file(s, source) : mesh_geometry_file(s, source, ext != ".geo", with_surface);
+}
+
+MeshedGeometry mesh_geometry(const SpecimenConfig& s, bool with_surface) {
+  if (s.shape == "box") return mesh_box(s);
+  if (s.shape == "cylinder") return mesh_cylinder(s, with_surface);
+  if (s.shape == "mesh") return mesh_file(s, with_surface);
+  if (s.shape == "packing")
+    throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
+  throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
 }
 
 }  // namespace
@@ -268,14 +292,9 @@ double target_element_size(const SpecimenConfig& s, double width) {
   return width / s.tets_per_width;
 }
 
-TetMesh mesh_specimen(const SpecimenConfig& s) {
-  if (s.shape == "box") return mesh_box(s);
-  if (s.shape == "cylinder") return mesh_cylinder(s);
-  if (s.shape == "mesh") return mesh_file(s);
-  if (s.shape == "packing")
-    throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
-  throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
-}
+TetMesh mesh_specimen(const SpecimenConfig& s) { return mesh_geometry(s, false).mesh; }
+
+MeshedGeometry mesh_specimen_geometry(const SpecimenConfig& s) { return mesh_geometry(s, true); }
 
 void write_msh(const TetMesh& mesh, const std::string& path) {
   const std::string source = fmt::format("writing the mesh '{}'", path);

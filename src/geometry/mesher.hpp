@@ -17,7 +17,9 @@
 //   otherwise (box_mesh unstructured, cylinder, .geo, .step): Gmsh's Delaunay mesh with the uniform
 //     element size h (Mesh.MeshSizeMin = Max, which overrides any sizes a .geo sets); its mean edge
 //     runs 12-30 % longer than h. Curved boundaries are faceted at that size (a cylinder at 4 tets
-//     per diameter has about 2 % less volume than the round one).
+//     per diameter has about 2 % less volume than the round one): mesh_specimen_geometry also
+//     gives the true surface, a fine triangulation of the CAD surfaces that the packing fits its
+//     spheres against (geometry/cad_surface.hpp).
 // A size that would make over 2e7 tets is refused.
 //
 // Meshing is deterministic: one thread, fixed seeds, no configuration files read; the same
@@ -29,6 +31,7 @@
 #pragma once
 #include <string>
 
+#include "geometry/surface_mesh.hpp"
 #include "geometry/tet_mesh.hpp"
 #include "io/case.hpp"
 
@@ -40,6 +43,18 @@ namespace cdem {
 // the fix) for a bad shape, size or file, a file Gmsh cannot read, one with no volume, a .msh
 // without tetrahedra or with other volume elements, or a mesh that is not a closed valid volume.
 TetMesh mesh_specimen(const SpecimenConfig& specimen);
+
+struct MeshedGeometry {
+  TetMesh mesh;  // as mesh_specimen gives it
+  // The CAD surfaces of a cylinder, .geo or STEP, triangulated within about 1.2e-3 of the tet
+  // mesh's mean edge L (1 % of the packing's mean radius L / 8; geometry/cad_surface.hpp), oriented
+  // outward; empty when the tet mesh's own boundary is the surface: a box, a geometry whose faces
+  // are all flat, a .msh (no CAD).
+  SurfaceMesh true_surface;
+};
+
+// The mesh and the true surface, from one Gmsh session (the same mesh as mesh_specimen's).
+MeshedGeometry mesh_specimen_geometry(const SpecimenConfig& specimen);
 
 // The element size h (m) mesh_specimen aims at for a geometry whose smallest width is `width`.
 double target_element_size(const SpecimenConfig& specimen, double width);
