@@ -10,18 +10,10 @@
 
 #include "packing/ball.hpp"
 #include "packing/cell_grid.hpp"
+#include "packing/face_index.hpp"
 #include "packing/mesh_info.hpp"
 
 namespace cdem::packing {
-
-struct Triangle {
-  Vec3 a, b, c;
-  Vec3 normal;    // unit, outward
-  Vec3 centroid;
-};
-
-// The point of triangle t closest to p.
-Vec3 closest_point(const Triangle& t, const Vec3& p);
 
 struct VirtualNeighbour {
   std::uint32_t face;
@@ -37,11 +29,7 @@ class Domain {
 
   bool contains(const Vec3& p) const;
 
-  struct Nearest {
-    double distance;
-    Vec3 point;
-    std::uint32_t face;
-  };
+  using Nearest = FaceIndex::Nearest;
   // The boundary point nearest to p among the faces within `reach` of p, if any.
   std::optional<Nearest> nearest_boundary(const Vec3& p, double reach) const;
 
@@ -55,28 +43,19 @@ class Domain {
   // give the one nearest p), sorted by gap then face.
   void virtual_near(const Vec3& p, double reach, std::vector<VirtualNeighbour>& out) const;
 
-  const std::vector<Triangle>& faces() const { return faces_; }
+  const std::vector<Triangle>& faces() const { return boundary_.faces(); }
   double virtual_radius() const { return virtual_radius_; }
 
  private:
-  void faces_near(const Vec3& p, double reach, std::vector<std::uint32_t>& out) const;
   bool contains_by_tets(const Vec3& p) const;
-  void build_clearance();
 
   const TetMesh& mesh_;
-  std::vector<Triangle> faces_;
   double virtual_radius_;
   double length_scale_;
-  CellGrid tet_cells_, face_cells_;
+  CellGrid tet_cells_;
   std::vector<std::uint32_t> tet_start_, tet_items_;   // CSR: cell -> tets whose bbox meets it
-  std::vector<std::uint32_t> face_start_, face_items_; // CSR: cell -> faces whose bbox meets it
-  std::vector<std::pair<Vec3, Vec3>> face_box_;
-  // Per face cell: a lower bound on the distance from any of its points to the boundary, and, for
-  // a cell the boundary does not cross, whether it is inside (1) or outside (-1); 0: crossed.
-  std::vector<double> clearance_;
-  std::vector<signed char> side_;
-  mutable std::vector<std::uint32_t> scratch_, near_, stamp_;
-  mutable std::uint32_t stamp_now_ = 0;
+  FaceIndex boundary_;  // the boundary faces
+  mutable std::vector<std::uint32_t> near_;
 };
 
 }  // namespace cdem::packing
