@@ -72,10 +72,16 @@ packing::Ball make_probe(const packing::MeshInfo& info, const packing::Domain& d
 }  // namespace
 
 SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, PackingStats* stats_out) {
+  return jerier_packing(mesh, SurfaceMesh{}, options, stats_out);
+}
+
+SpherePacking jerier_packing(const TetMesh& mesh, const SurfaceMesh& true_surface, const JerierOptions& options,
+                             PackingStats* stats_out) {
   using namespace packing;
   validate(options);
   PackingStats stats;
   const MeshInfo info = analyse_mesh(mesh);
+  const double volume = true_surface.empty() ? info.volume : enclosed_volume(true_surface);
 
   // Step 2: radii.
   const double L = info.mean_edge;
@@ -87,9 +93,9 @@ SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, 
   stats.rmin = r.rmin;
   stats.rmax = r.rmax;
   stats.rmean_target = r.rmean;
-  stats.mesh_volume = info.volume;
+  stats.mesh_volume = volume;
 
-  const Domain domain(mesh, info, options.virtual_radius * L, 2 * r.rmax);
+  const Domain domain(mesh, info, options.virtual_radius * L, 2 * r.rmax, true_surface);
   const Vec3 pad{2 * r.rmax, 2 * r.rmax, 2 * r.rmax};
   SphereGrid grid(info.lo - pad, info.hi + pad, 2 * r.rmax);
   PlacementRules rules;
@@ -102,7 +108,7 @@ SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, 
   rules.nearest = options.nearest;
   rules.combinations = options.combinations;
   Placer placer(grid, domain, rules);
-  StageClock clock(grid, info.volume, stats);
+  StageClock clock(grid, volume, stats);
 
   // Steps 3-5.
   add_node_spheres(grid, mesh, info, r);
@@ -152,7 +158,7 @@ SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, 
   d.target_compactness = options.target_compactness;
   d.target_volume_compactness = options.target_volume_compactness;
   d.probe = make_probe(info, domain, r.rmax);
-  d.volume = info.volume;
+  d.volume = volume;
   for (const DensifyPass& p : densify(grid, placer, d)) stats.densify_added.push_back(p.added);
   clock.end("densify");
 
@@ -161,7 +167,7 @@ SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, 
   stats.trials = placer.counters.trials;
   stats.grown = placer.counters.grown;
   stats.solid_volume = grid.solid_volume();
-  stats.compactness = stats.solid_volume / info.volume;
+  stats.compactness = stats.solid_volume / volume;
   stats.probe_compactness = probe_compactness(grid, d.probe);
   if (out.size() > 0) {
     double sum = 0;

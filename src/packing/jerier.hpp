@@ -6,12 +6,15 @@
 //
 // Guarantees: radii in [rmin, rmax]; no two spheres overlap by more than overlap_tolerance * rmin;
 // every centre is in the union of the tets and every sphere is within the boundary triangles up to
-// the same tolerance.
+// the same tolerance or, given the true surface of a curved specimen (geometry/mesher.hpp), every
+// centre and every sphere inside that surface up to the same tolerance.
 //
 // Readings of MODEL.md 3 (each is documented where it is implemented):
-//  - The virtual spheres (radius 100 L, tangent to each boundary face at its centroid) take part
-//    in every four-contact placement (steps 7-11), one per boundary plane near the trial point;
-//    those within virtual_first of it come first, farther ones rank by gap with the real spheres.
+//  - The virtual spheres (radius 100 L, tangent to each boundary face at its centroid; given a
+//    true surface, to the plane parallel to the face through the surface's point nearest that
+//    centroid) take part in every four-contact placement (steps 7-11), one per boundary plane near
+//    the trial point; those within virtual_first of it come first, farther ones rank by gap with
+//    the real spheres.
 //  - The acceptance rules apply to the four-contact sphere; an accepted sphere is then fitted
 //    exactly inside the boundary triangles by step 10's push-and-shrink (it stays inside the
 //    accepted sphere), because a virtual sphere departs from its plane by rho^2 / (2 * 100 L),
@@ -29,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/surface_mesh.hpp"
 #include "geometry/tet_mesh.hpp"
 #include "packing/sphere_packing.hpp"
 
@@ -71,7 +75,7 @@ struct PackingStats {
   double rmean_target = 0;           // rapp * L (m)
   double rmean = 0;                  // mean radius of the packing (m)
   double radius_min = 0, radius_max = 0;  // extreme radii of the packing (m)
-  double mesh_volume = 0, solid_volume = 0, compactness = 0;
+  double mesh_volume = 0, solid_volume = 0, compactness = 0;  // mesh_volume: the domain's (the true surface's if given)
   double probe_compactness = 0;      // solid fraction in the probe sphere (centre of the box)
   double seconds = 0;                // total
   std::vector<PackingStage> stages;
@@ -90,5 +94,13 @@ struct PackingStats {
 
 // Throws InputError for an invalid mesh (no tet, a tet not positively oriented) or options.
 SpherePacking jerier_packing(const TetMesh& mesh, const JerierOptions& options, PackingStats* stats = nullptr);
+
+// The same within the true surface (closed, outward; empty: the tets' boundary, as above): the
+// trial points and the virtual spheres' faces still come from the tets, but the inside test, the
+// push-and-shrink and the distances are against the true surface (packing/domain.hpp), and the
+// volume (compactness, targets) is the one it encloses. Throws InputError too for a true surface
+// that is not closed.
+SpherePacking jerier_packing(const TetMesh& mesh, const SurfaceMesh& true_surface, const JerierOptions& options,
+                             PackingStats* stats = nullptr);
 
 }  // namespace cdem
