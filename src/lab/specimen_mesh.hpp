@@ -12,8 +12,8 @@ namespace cdem {
 
 struct MeshedPacking {
   SpherePacking packing;
-  double volume = 0;               // of the meshed domain, m^3
-  std::vector<double> surface_distance;  // m, from each centre to the boundary (infinity beyond 5 rmax)
+  double volume = 0;               // of the domain packed (inside the true surface when there is one), m^3
+  std::vector<double> surface_distance;  // m, from each centre to the (true) surface (infinity beyond 5 rmax)
   PackingStats stats;              // count, compactness and time after each stage
 };
 

@@ -65,13 +65,17 @@ TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
     ASSERT_LE(std::hypot(p.y, p.z) + r, 0.03 + tol) << i;
     ASSERT_GE(p.x - r, -tol) << i;
     ASSERT_LE(p.x + r, 0.12 + tol) << i;
+    // Measured from the true surface (within its 3e-5 m chords; the tets' are 3 mm deep).
+    if (std::isfinite(a.surface_distance[i])) {
+      ASSERT_NEAR(a.surface_distance[i], std::min({0.03 - std::hypot(p.y, p.z), p.x, 0.12 - p.x}), 5e-5) << i;
+    }
   }
   EXPECT_NEAR(a.coordination_interior, 12, 0.05);
   expect_isotropic(a);
-  EXPECT_GE(a.compactness, 0.58);  // of the faceted volume; 0.626 at 4 tets per diameter on 0.16 m
-  // The faceted volume is below the round one: about 5 % at 3 tets per diameter.
-  EXPECT_LT(a.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12);
-  EXPECT_GT(a.specimen_volume, 0.9 * std::numbers::pi * 0.03 * 0.03 * 0.12);
+  EXPECT_GE(a.compactness, 0.58);  // of the round volume; 0.615 (the target) at 4 tets per diameter on 0.16 m
+  // The volume inside the true surface: the round one (the tets' is about 5 % less at 3 tets per
+  // diameter), within the true surface's chords.
+  EXPECT_NEAR(a.specimen_volume, std::numbers::pi * 0.03 * 0.03 * 0.12, 1e-3 * a.specimen_volume);
 }
 
 Case holed_plate() {
@@ -86,8 +90,8 @@ Case holed_plate() {
 void expect_inside_holed_plate(const Assembly& a) {
   ASSERT_GT(a.spheres.size(), 100u);
   const double tol = tolerance(a);
-  const double hole = 0.03;                             // radius, axis along z through (0.20, 0.10)
-  const double facet_depth = hole * (1 - std::cos(std::numbers::pi / 5));  // chord depth of a pentagon
+  const double hole = 0.03;  // radius, axis along z through (0.20, 0.10)
+  const double r_mean = std::accumulate(a.spheres.radius.begin(), a.spheres.radius.end(), 0.0) / a.spheres.size();
   for (std::size_t i = 0; i < a.spheres.size(); ++i) {
     const Vec3& p = a.spheres.centre[i];
     const double r = a.spheres.radius[i];
@@ -96,10 +100,10 @@ void expect_inside_holed_plate(const Assembly& a) {
       ASSERT_GE(p[k] - r, -tol) << i;
       ASSERT_LE(p[k] + r, size[k] + tol) << i;
     }
-    // The meshed opening holds the polygon inscribed in the circle (at least a pentagon): no sphere
-    // may reach inside that polygon's inscribed circle.
+    // Packed within the true surface: no sphere crosses the round hole by more than 5 % of the
+    // mean radius (within the tets' chords they would, by up to a mean radius).
     const double from_axis = std::hypot(p.x - 0.20, p.y - 0.10);
-    ASSERT_GE(from_axis - r, hole - facet_depth - tol) << "sphere " << i << " reaches into the opening";
+    ASSERT_GE(from_axis - r, hole - 0.05 * r_mean) << "sphere " << i << " reaches into the opening";
   }
   EXPECT_NEAR(a.coordination_interior, 12, 0.05);
   expect_isotropic(a);
