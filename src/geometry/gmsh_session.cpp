@@ -83,7 +83,8 @@ std::vector<Vec3> renumber_nodes(std::vector<std::size_t>& element_nodes, const 
   for (std::size_t i = 0; i < used.size(); ++i) {
     const auto it = std::lower_bound(position.begin(), position.end(), std::pair<std::size_t, std::size_t>{used[i], 0});
     if (it == position.end() || it->first != used[i])
-      throw InputError(fmt::format("{}: an element refers to node {}, which the file does not define", source, used[i]));
+      throw InputError(
+          fmt::format("{}: an element refers to node {}, which the file does not define", source, used[i]));
     const std::size_t k = 3 * it->second;
     nodes[i] = {coord[k], coord[k + 1], coord[k + 2]};
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -80,7 +81,7 @@ std::vector<std::array<std::uint32_t, 3>> edge_neighbours(const SurfaceMesh& s, 
   struct Side {
     std::uint32_t lo, hi, triangle, edge;
     bool operator<(const Side& o) const {
-      return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : triangle != o.triangle ? triangle < o.triangle : edge < o.edge;
+      return std::tie(lo, hi, triangle, edge) < std::tie(o.lo, o.hi, o.triangle, o.edge);
     }
   };
   std::vector<Side> sides;
@@ -133,7 +134,8 @@ void orient_outward(SurfaceMesh& s, const std::string& source) {
           flip[u] = runs(s.triangles[u], p, q) == t_runs;
           members.push_back(u);
         } else if (runs(as_walked(u), p, q) == t_runs) {
-          throw InputError(fmt::format("{}: the surface triangulation cannot be oriented (a one-sided surface)", source));
+          throw InputError(
+              fmt::format("{}: the surface triangulation cannot be oriented (a one-sided surface)", source));
         }
       }
     }

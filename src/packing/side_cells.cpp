@@ -34,7 +34,9 @@ SideCells::SideCells(const SurfaceTree& surface, const Vec3& lo, const Vec3& hi,
     const auto [i, j, k] = known.front();
     known.pop_front();
     const signed char s = side_[grid_.index(i, j, k)];
-    for (const auto& [di, dj, dk] : {std::array<int, 3>{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}) {
+    constexpr std::array<std::array<int, 3>, 6> kFaceNeighbours{
+        {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+    for (const auto& [di, dj, dk] : kFaceNeighbours) {
       const int a = i + di, b = j + dj, c = k + dk;
       if (a < 0 || b < 0 || c < 0 || a >= grid_.cells(0) || b >= grid_.cells(1) || c >= grid_.cells(2)) continue;
       const std::size_t idx = grid_.index(a, b, c);

@@ -56,7 +56,8 @@ TEST(SurfaceMesh, OrientsOutwardAndEnclosesThePrismsVolume) {
 
 // A cube with a cubic cavity: the cavity's boundary must point into the cavity (out of the solid).
 TEST(SurfaceMesh, ACavityPointsIntoItself) {
-  const TetMesh outer = testing::box_tet_mesh({1, 1, 1}, {2, 2, 2}), inner = testing::box_tet_mesh({0.4, 0.4, 0.4}, {1, 1, 1});
+  const TetMesh outer = testing::box_tet_mesh({1, 1, 1}, {2, 2, 2});
+  const TetMesh inner = testing::box_tet_mesh({0.4, 0.4, 0.4}, {1, 1, 1});
   SurfaceMesh s = boundary_surface(inner);  // first, so that its piece is oriented first
   for (Vec3& p : s.nodes) p += Vec3{0.3, 0.3, 0.3};
   const auto offset = static_cast<std::uint32_t>(s.nodes.size());
@@ -75,7 +76,8 @@ TEST(SurfaceMesh, ACavityPointsIntoItself) {
 TEST(SurfaceMesh, RefusesAnOpenSurface) {
   SurfaceMesh s = scrambled_cylinder(0.05, 0.1, 16, 2);
   s.triangles.pop_back();
-  EXPECT_CONTAINS(test::input_error([&] { orient_outward(s, "the part"); }), "the part: the surface triangulation is not closed");
+  EXPECT_CONTAINS(test::input_error([&] { orient_outward(s, "the part"); }),
+                  "the part: the surface triangulation is not closed");
   EXPECT_THROW(SurfaceTree(s, "the part"), InputError);
 }
 
