@@ -24,18 +24,15 @@ SpecimenConfig cylinder(double d, double height, double tets_per_width) {
   return s;
 }
 
-SpecimenConfig file(const std::string& path) {
+SpecimenConfig from_file(const std::string& path, double tets_per_width = 4) {
   SpecimenConfig s;
   s.shape = "mesh";
   s.file = path;
+  s.tets_per_width = tets_per_width;
   return s;
 }
 
-SpecimenConfig holed_plate() {
-  SpecimenConfig s = file(std::string(CDEM_SOURCE_DIR) + "/examples/specimen_holed_plate.geo");
-  s.tets_per_width = 4;
-  return s;
-}
+SpecimenConfig holed_plate() { return from_file(std::string(CDEM_SOURCE_DIR) + "/examples/specimen_holed_plate.geo"); }
 
 // The largest distance from the triangles (their vertices, edge midpoints and centroid) to the
 // surface whose unsigned distance function is `depth`.
@@ -104,10 +101,10 @@ TEST(CadSurface, NoneWhereTheTetsBoundaryIsTheSurface) {
   EXPECT_TRUE(mesh_specimen_geometry(box).true_surface.empty());
   test::TempDir dir;
   const std::string geo = dir.write("b.geo", "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 0.2, 0.1, 0.1};\n");
-  EXPECT_TRUE(mesh_specimen_geometry(file(geo)).true_surface.empty());  // flat faces only
+  EXPECT_TRUE(mesh_specimen_geometry(from_file(geo)).true_surface.empty());  // flat faces only
   const std::string msh = (dir.path() / "c.msh").string();
   write_msh(mesh_specimen(cylinder(0.06, 0.12, 3)), msh);
-  EXPECT_TRUE(mesh_specimen_geometry(file(msh)).true_surface.empty());  // no CAD
+  EXPECT_TRUE(mesh_specimen_geometry(from_file(msh)).true_surface.empty());  // no CAD
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 // packing of a hole crosses it by about a mean radius. The old guarantees hold.
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <numbers>
 #include <string>
 
@@ -47,7 +46,7 @@ struct Crossing {
   double largest = 0;     // in mean radii
 };
 
-Crossing crossing(const SpherePacking& p, const std::function<double(const Vec3&)>& depth) {
+Crossing crossing(const SpherePacking& p, double (*depth)(const Vec3&)) {
   double mean = 0;
   for (double r : p.radius) mean += r / static_cast<double>(p.size());
   Crossing c;
@@ -121,25 +120,26 @@ TEST(TrueSurface, PushAndShrinkAgainstTheRoundSurface) {
   EXPECT_FALSE(round.fit_inside(out, 1e-9));
 }
 
-TEST(TrueSurface, CylinderPacksWithinItsRoundSurface) {
-  const MeshedGeometry g = mesh_specimen_geometry(small_cylinder());
+// Packs the geometry within its true surface: no sphere crosses the analytic surface by more
+// than 5 % of the mean radius, and the old guarantees hold.
+PackingStats expect_packed_within(const MeshedGeometry& g, double (*depth)(const Vec3&), std::size_t at_least) {
   PackingStats stats;
   const SpherePacking p = jerier_packing(g.mesh, g.true_surface, options(), &stats);
-  ASSERT_GT(p.size(), 500u);
-  const Crossing c = crossing(p, cylinder_depth);
+  EXPECT_GT(p.size(), at_least);
+  const Crossing c = crossing(p, depth);
   EXPECT_EQ(c.count, 0u) << "largest crossing " << c.largest << " mean radii";
   expect_the_old_guarantees(p, stats);
+  return stats;
+}
+
+TEST(TrueSurface, CylinderPacksWithinItsRoundSurface) {
+  const PackingStats stats = expect_packed_within(mesh_specimen_geometry(small_cylinder()), cylinder_depth, 500);
   EXPECT_NEAR(stats.mesh_volume, std::numbers::pi * 0.03 * 0.03 * 0.12, 1e-3 * stats.mesh_volume);
 }
 
 TEST(TrueSurface, HoledPlateLeavesTheRoundHoleEmpty) {
   const MeshedGeometry g = mesh_specimen_geometry(holed_plate());
-  PackingStats stats;
-  const SpherePacking p = jerier_packing(g.mesh, g.true_surface, options(), &stats);
-  ASSERT_GT(p.size(), 1000u);
-  const Crossing c = crossing(p, plate_depth);
-  EXPECT_EQ(c.count, 0u) << "largest crossing " << c.largest << " mean radii";
-  expect_the_old_guarantees(p, stats);
+  expect_packed_within(g, plate_depth, 1000);
   // Packed against the tets' chords instead, spheres cross the round hole by most of a radius.
   const Crossing faceted = crossing(jerier_packing(g.mesh, options()), plate_depth);
   EXPECT_GT(faceted.count, 20u);
