@@ -19,9 +19,11 @@ constexpr int kSamples = 9;          // curvature samples along each parameter o
 constexpr double kSmallest = 1e-2;   // no element smaller than this fraction of h
 
 // The largest |curvature| of the entity on a grid of its parameters (1 / m). Non-finite values,
-// at degenerate points such as a cone's apex, are skipped.
+// at degenerate points such as a cone's apex, are skipped. On a surface, the principal curvatures
+// too: Gmsh 4.8 gives no (maximum) curvature for the surfaces of its built-in kernel (0), but
+// principal curvatures from their parametrization.
 double largest_curvature(int dim, int tag) {
-  std::vector<double> lo, hi, parameters, curvature;
+  std::vector<double> lo, hi, parameters, curvature, k_max, k_min, d_max, d_min;
   gmsh::model::getParametrizationBounds(dim, tag, lo, hi);
   const auto at = [&](int axis, int i) { return lo[axis] + (hi[axis] - lo[axis]) * i / (kSamples - 1); };
   for (int i = 0; i < kSamples; ++i) {
@@ -35,6 +37,11 @@ double largest_curvature(int dim, int tag) {
     }
   }
   gmsh::model::getCurvature(dim, tag, parameters, curvature);
+  if (dim == 2) {
+    gmsh::model::getPrincipalCurvatures(tag, parameters, k_max, k_min, d_max, d_min);
+    curvature.insert(curvature.end(), k_max.begin(), k_max.end());
+    curvature.insert(curvature.end(), k_min.begin(), k_min.end());
+  }
   double largest = 0;
   for (double k : curvature)
     if (std::isfinite(k)) largest = std::max(largest, std::abs(k));

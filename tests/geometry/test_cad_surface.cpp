@@ -86,6 +86,26 @@ TEST(CadSurface, HoledPlateWithinItsDeviation) {
   EXPECT_GT(total_volume(g.mesh), exact);  // the hole's chords lie inside the hole
 }
 
+// Gmsh's built-in kernel (no OpenCASCADE): its curved surfaces have no maximum curvature in
+// Gmsh 4.8, only principal ones, which must be enough to size them.
+TEST(CadSurface, BuiltInKernelCylinder) {
+  test::TempDir dir;
+  const std::string geo = dir.write("c.geo",
+                                    "Point(1) = {0, 0, 0}; Point(2) = {0.03, 0, 0}; Point(3) = {0, 0.03, 0};\n"
+                                    "Point(4) = {-0.03, 0, 0}; Point(5) = {0, -0.03, 0};\n"
+                                    "Circle(1) = {2, 1, 3}; Circle(2) = {3, 1, 4}; Circle(3) = {4, 1, 5};\n"
+                                    "Circle(4) = {5, 1, 2}; Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+                                    "Extrude {0, 0, 0.1} { Surface{1}; }\n");
+  const MeshedGeometry g = mesh_specimen_geometry(from_file(geo));
+  const double L = mean_edge_length(g.mesh), R = 0.03, H = 0.1;
+  ASSERT_FALSE(g.true_surface.empty());
+  const auto depth = [&](const Vec3& p) {
+    return std::min(std::abs(R - std::hypot(p.x, p.y)), std::min(std::abs(p.z), std::abs(H - p.z)));
+  };
+  EXPECT_LE(largest_deviation(g.true_surface, depth), kDeviation * L);
+  EXPECT_NEAR(enclosed_volume(g.true_surface), std::numbers::pi * R * R * H, 1e-3 * std::numbers::pi * R * R * H);
+}
+
 TEST(CadSurface, Deterministic) {
   const SpecimenConfig spec = cylinder(0.06, 0.12, 3);
   const MeshedGeometry a = mesh_specimen_geometry(spec), b = mesh_specimen_geometry(spec);
