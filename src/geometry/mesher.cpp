@@ -3,21 +3,20 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <clocale>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 #include <gmsh.h>
-#include <omp.h>
 
 #include "core/error.hpp"
+#include "geometry/cad_surface.hpp"
+#include "geometry/gmsh_session.hpp"
 #include "geometry/mesh_topology.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -42,78 +41,11 @@ namespace {
 // estimated above kMaxTets is refused before meshing starts.
 constexpr double kTetsPerCube = 6;
 constexpr double kMaxTets = 2e7;
-
-// The one Gmsh session of the process. Gmsh keeps global state and, after an exception inside
-// it, stays "busy" and silently ignores every later call until finalised: so each session
-// initialises it and finalises it, whatever happens in between. gmsh::initialize also sets the
-// calling thread's OpenMP thread count to 1 and the locale from the environment: both restored.
-class GmshSession {
- public:
-  GmshSession()
-      : lock_(mutex()),
-        omp_threads_(omp_get_max_threads()),
-        omp_dynamic_(omp_get_dynamic()),
-        locale_(current_locale()) {
-    try {
-      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-      initialized_ = true;
-      gmsh::option::setNumber("General.Terminal", 0);
-    } catch (...) {
-      close();
-      throw;
-    }
-  }
-  ~GmshSession() { close(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  static std::string current_locale() {
-    const char* l = std::setlocale(LC_ALL, nullptr);
-    return l != nullptr ? l : "C";
-  }
-  void close() noexcept {
-    if (initialized_) {
-      initialized_ = false;
-      try {
-        gmsh::finalize();
-      } catch (...) {  // nothing sensible to do: the session is over either way
-      }
-    }
-    omp_set_num_threads(omp_threads_);
-    omp_set_dynamic(omp_dynamic_);
-    std::setlocale(LC_ALL, locale_.c_str());
-  }
-
-  std::lock_guard<std::mutex> lock_;
-  int omp_threads_;
-  int omp_dynamic_;
-  std::string locale_;
-  bool initialized_ = false;
-};
-
-// Runs f, turning what Gmsh throws (a std::string in Gmsh 4.8) into InputError (a user file)
-// or RunError (a built-in shape: Gmsh failed on a geometry it should handle).
-template <class F>
-auto gmsh_call(const std::string& source, bool user_input, const char* what, F&& f) -> decltype(f()) {
-  auto fail = [&](const std::string& message) {
-    const std::string text = fmt::format("{}: Gmsh failed while {}: {}", source, what, message);
-    if (user_input) throw InputError(text + " (fix the file, or open it in Gmsh to see where it fails)");
-    throw RunError(text);
-  };
-  try {
-    return f();
-  } catch (const std::string& message) {
-    fail(message);
-  } catch (const char* message) {
-    fail(message);
-  }
-  throw RunError("unreachable");  // fail() always throws
-}
+// The true surface is sized to depart from the CAD by this fraction of the mean edge L. Gmsh's
+// triangles run a little longer than asked: 1.2e-3 L measured on the cylinder and the holed plate
+// (tests/geometry/test_cad_surface.cpp), under 1 % of the packing's mean radius L / 8, small
+// beside the 5 % that a sphere may cross the surface by.
+constexpr double kSurfaceDeviation = 0.8e-3;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -138,23 +70,6 @@ void check_tet_count(const SpecimenConfig& s, double volume, double h) {
                                  size_key(s), h, estimate, kMaxTets));
 }
 
-// The options of every meshing, set after any file is read so that they override its own.
-void set_mesh_options() {
-  gmsh::option::setNumber("General.NumThreads", 1);
-  gmsh::option::setNumber("Mesh.RandomSeed", 1);
-  gmsh::option::setNumber("Mesh.Algorithm", 6);    // 2D: Frontal-Delaunay
-  // 3D: Delaunay. HXT (10) is 2-3 times faster but, in Gmsh 4.8, not reproducible even on one thread.
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
-  gmsh::option::setNumber("Mesh.Optimize", 1);
-  gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);
-  gmsh::option::setNumber("Mesh.ElementOrder", 1);
-  gmsh::option::setNumber("Mesh.RecombineAll", 0);
-  gmsh::option::setNumber("Mesh.Recombine3DAll", 0);
-  gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFactor", 1);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-}
-
 // Refuses volume elements other than linear tetrahedra (they would leave holes in the volume).
 void refuse_other_volume_elements(const std::string& source) {
   std::vector<int> types;
@@ -177,37 +92,12 @@ void refuse_other_volume_elements(const std::string& source) {
 TetMesh extract_tets(const std::string& source) {
   std::vector<std::size_t> element_tags, element_nodes;
   gmsh::model::mesh::getElementsByType(4, element_tags, element_nodes);
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coord, parametric;
-  gmsh::model::mesh::getNodes(node_tags, coord, parametric, -1, -1, false, false);
-
-  std::vector<std::size_t> used = element_nodes;
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  if (used.size() > std::numeric_limits<std::uint32_t>::max())
-    throw InputError(fmt::format("{}: the mesh has {} nodes, more than 2^32 - 1", source, used.size()));
-
-  std::vector<std::pair<std::size_t, std::size_t>> position(node_tags.size());  // tag, index in coord
-  for (std::size_t i = 0; i < node_tags.size(); ++i) position[i] = {node_tags[i], i};
-  std::sort(position.begin(), position.end());
-
   TetMesh mesh;
-  mesh.nodes.resize(used.size());
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    const auto it = std::lower_bound(position.begin(), position.end(), std::pair<std::size_t, std::size_t>{used[i], 0});
-    if (it == position.end() || it->first != used[i])
-      throw InputError(fmt::format("{}: a tetrahedron refers to node {}, which the file does not define", source, used[i]));
-    const std::size_t k = 3 * it->second;
-    mesh.nodes[i] = {coord[k], coord[k + 1], coord[k + 2]};
-  }
-  const std::size_t n_tets = element_tags.size();
-  mesh.tets.resize(n_tets);
-  for (std::size_t t = 0; t < n_tets; ++t) {
+  mesh.nodes = renumber_nodes(element_nodes, source);
+  mesh.tets.resize(element_tags.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     auto& tet = mesh.tets[t];
-    for (std::size_t j = 0; j < 4; ++j) {
-      const std::size_t tag = element_nodes[4 * t + j];
-      tet[j] = static_cast<std::uint32_t>(std::lower_bound(used.begin(), used.end(), tag) - used.begin());
-    }
+    for (std::size_t j = 0; j < 4; ++j) tet[j] = static_cast<std::uint32_t>(element_nodes[4 * t + j]);
     if (tet_volume(mesh, t) < 0) std::swap(tet[2], tet[3]);
   }
   return mesh;
@@ -259,11 +149,22 @@ TetMesh mesh_box_structured(const std::array<double, 3>& size, double h, const s
   });
 }
 
+// The tets of the current model at size h and, with `with_surface`, its true surface.
+MeshedGeometry mesh_volume_and_surface(double h, const std::string& source, bool user_input, bool with_surface) {
+  MeshedGeometry g;
+  g.mesh = mesh_model(h, source, user_input);
+  check_tet_mesh(g.mesh, source);
+  if (with_surface)
+    g.true_surface = mesh_true_surface(h, kSurfaceDeviation * mean_edge_length(g.mesh), source, user_input);
+  return g;
+}
+
 std::string box_source(const SpecimenConfig& s) {
   return fmt::format("specimen (box {} x {} x {} m)", s.size[0], s.size[1], s.size[2]);
 }
 
-TetMesh mesh_box(const SpecimenConfig& s) {
+// The box's faces are planes: its tet mesh's boundary is its surface (no true surface).
+MeshedGeometry mesh_box(const SpecimenConfig& s) {
   for (double v : s.size) require_positive(v, "specimen.size", "length for each of x, y, z");
   const double h = target_element_size(s, std::min(s.size[1], s.size[2]));
   check_tet_count(s, s.size[0] * s.size[1] * s.size[2], h);
@@ -274,12 +175,13 @@ TetMesh mesh_box(const SpecimenConfig& s) {
     gmsh::model::occ::addBox(0, 0, 0, s.size[0], s.size[1], s.size[2]);
     gmsh::model::occ::synchronize();
   });
-  TetMesh mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  MeshedGeometry g;
+  g.mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
+  check_tet_mesh(g.mesh, source);
+  return g;
 }
 
-TetMesh mesh_cylinder(const SpecimenConfig& s) {
+MeshedGeometry mesh_cylinder(const SpecimenConfig& s, bool with_surface) {
   require_positive(s.diameter, "specimen.diameter", "diameter");
   require_positive(s.height, "specimen.height", "height");
   const double h = target_element_size(s, s.diameter);
@@ -291,13 +193,11 @@ TetMesh mesh_cylinder(const SpecimenConfig& s) {
     gmsh::model::occ::addCylinder(0, 0, 0, s.height, 0, 0, s.diameter / 2);
     gmsh::model::occ::synchronize();
   });
-  TetMesh mesh = mesh_model(h, source, false);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  return mesh_volume_and_surface(h, source, false, with_surface);
 }
 
 // A .geo or STEP file: read, measured, meshed.
-TetMesh mesh_geometry_file(const SpecimenConfig& s, const std::string& source, bool step) {
+MeshedGeometry mesh_geometry_file(const SpecimenConfig& s, const std::string& source, bool step, bool with_surface) {
   GmshSession session;
   double width = 0, volume = 0;
   gmsh_call(source, true, "reading the geometry", [&] {
@@ -333,15 +233,14 @@ TetMesh mesh_geometry_file(const SpecimenConfig& s, const std::string& source, b
   });
   const double h = target_element_size(s, width);
   check_tet_count(s, volume, h);
-  TetMesh mesh = mesh_model(h, source, true);
-  check_tet_mesh(mesh, source);
-  return mesh;
+  return mesh_volume_and_surface(h, source, true, with_surface);
 }
 
-// An existing .msh: read as it is.
-TetMesh read_mesh_file(const SpecimenConfig& s, const std::string& source) {
+// An existing .msh: read as it is. Without the CAD, its boundary is its surface.
+MeshedGeometry read_mesh_file(const SpecimenConfig& s, const std::string& source) {
   GmshSession session;
-  TetMesh mesh = gmsh_call(source, true, "reading the mesh", [&] {
+  MeshedGeometry g;
+  g.mesh = gmsh_call(source, true, "reading the mesh", [&] {
     gmsh::open(s.file);
     refuse_other_volume_elements(source);
     TetMesh m = extract_tets(source);
@@ -354,11 +253,11 @@ TetMesh read_mesh_file(const SpecimenConfig& s, const std::string& source) {
     }
     return m;
   });
-  check_tet_mesh(mesh, source);
-  return mesh;
+  check_tet_mesh(g.mesh, source);
+  return g;
 }
 
-TetMesh mesh_file(const SpecimenConfig& s) {
+MeshedGeometry mesh_file(const SpecimenConfig& s, bool with_surface) {
   if (s.file.empty()) throw InputError("specimen.file: shape 'mesh' needs a file (.geo, .step, .stp or .msh)");
   const std::string source = fmt::format("specimen.file '{}'", s.file);
   const std::string ext = lower(std::filesystem::path(s.file).extension().string());
@@ -369,7 +268,16 @@ TetMesh mesh_file(const SpecimenConfig& s) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(s.file, ec) || !std::ifstream(s.file))
     throw InputError(fmt::format("{}: cannot read the file (no such file, or not readable)", source));
-  return ext == ".msh" ? read_mesh_file(s, source) : mesh_geometry_file(s, source, ext != ".geo");
+  return ext == ".msh" ? read_mesh_file(s, source) : mesh_geometry_file(s, source, ext != ".geo", with_surface);
+}
+
+MeshedGeometry mesh_geometry(const SpecimenConfig& s, bool with_surface) {
+  if (s.shape == "box") return mesh_box(s);
+  if (s.shape == "cylinder") return mesh_cylinder(s, with_surface);
+  if (s.shape == "mesh") return mesh_file(s, with_surface);
+  if (s.shape == "packing")
+    throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
+  throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
 }
 
 }  // namespace
@@ -384,14 +292,9 @@ double target_element_size(const SpecimenConfig& s, double width) {
   return width / s.tets_per_width;
 }
 
-TetMesh mesh_specimen(const SpecimenConfig& s) {
-  if (s.shape == "box") return mesh_box(s);
-  if (s.shape == "cylinder") return mesh_cylinder(s);
-  if (s.shape == "mesh") return mesh_file(s);
-  if (s.shape == "packing")
-    throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
-  throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
-}
+TetMesh mesh_specimen(const SpecimenConfig& s) { return mesh_geometry(s, false).mesh; }
+
+MeshedGeometry mesh_specimen_geometry(const SpecimenConfig& s) { return mesh_geometry(s, true); }
 
 void write_msh(const TetMesh& mesh, const std::string& path) {
   const std::string source = fmt::format("writing the mesh '{}'", path);
