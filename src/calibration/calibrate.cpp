@@ -101,7 +101,8 @@ class Calibration {
         out_.compression = r;
         break;
     }
-    log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{})", ev_.evaluations().size(), stage,
+    if (!e.repeated)
+      log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{})", ev_.evaluations().size(), stage,
                      to_string(kind), parameters, result, e.wall_seconds, e.reused ? ", kept from an earlier run" : ""));
     return r;
   }

@@ -81,7 +81,11 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   for (const auto& [k, v] : mj.items()) text += "\n" + k + " " + v.dump();
   const std::string key = fmt::format("{:016x}", fingerprint_of(text));
   for (const Evaluation& e : done_)  // the same test asked twice (a stage confirming the previous one's point)
-    if (e.key == key) return e;
+    if (e.key == key) {
+      Evaluation again = e;
+      again.repeated = true;
+      return again;
+    }
   if (static_cast<int>(done_.size()) >= max_runs_)
     throw RunCapReached(fmt::format("calibration.max_runs = {} tests reached before the targets", max_runs_));
 

@@ -34,6 +34,7 @@ struct Evaluation {
   Measured measured;
   double wall_seconds = 0;  // of the run that computed it (also when read back)
   bool reused = false;      // read back from an earlier run of the calibration
+  bool repeated = false;    // this calibration asked for it before (returned without a new test)
   std::string key;
 };
 
