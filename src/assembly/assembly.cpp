@@ -46,6 +46,29 @@ double find_lambda(const std::vector<double>& sorted_ratio, const std::vector<do
   return hi;
 }
 
+// The skin's own interaction coefficients: a DE of the skin gets the ratio D/(Ra+Rb) of its Z-th
+// nearest candidate (Z the target coordination, rounded up), so that it has at least Z links;
+// the interior DEs keep lambda. Missing half of its neighbourhood beyond the surface, a skin DE
+// otherwise has about 5 links where the interior has 12 (docs/physics-notes.md "The skin").
+std::vector<double> skin_lambda(const std::vector<SpherePair>& candidates, const std::vector<double>& ratio,
+                                const std::vector<bool>& skin, double lambda, double target) {
+  std::vector<std::vector<double>> near(skin.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (skin[candidates[k].a]) near[candidates[k].a].push_back(ratio[k]);
+    if (skin[candidates[k].b]) near[candidates[k].b].push_back(ratio[k]);
+  }
+  const auto z = static_cast<std::size_t>(std::ceil(target));
+  std::vector<double> out(skin.size(), lambda);
+  for (std::size_t i = 0; i < skin.size(); ++i) {
+    if (!skin[i] || near[i].empty()) continue;
+    auto& r = near[i];
+    const std::size_t k = std::min(z, r.size()) - 1;
+    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(k), r.end());
+    out[i] = std::max(lambda, r[k]);
+  }
+  return out;
+}
+
 // Distance from each centre to the nearest face of the box [lo, hi].
 std::vector<double> box_surface_distance(const SpherePacking& s, const Bounds& b) {
   std::vector<double> d(s.size());
@@ -183,9 +206,12 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
   out.lambda = std::max(1.0, find_lambda(sorted_ratio, weight_sum, counted, options.coordination));
   out.coordination_over = options.coordination_over;
 
+  const std::vector<double> own = options.link_skin
+                                      ? skin_lambda(candidates, ratio, out.near_surface, out.lambda, options.coordination)
+                                      : std::vector<double>(n, out.lambda);
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (ratio[k] > out.lambda) continue;
     const SpherePair& p = candidates[k];
+    if (ratio[k] > std::min(own[p.a], own[p.b])) continue;
     out.links.push_back({p.a, p.b});
     out.constants.push_back(interaction_constants(packing.radius[p.a], packing.radius[p.b], p.distance, material));
   }

@@ -41,6 +41,7 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   m.get("platen_thickness", s.platen_thickness, Range::ge(0));
   m.get("coordination", s.coordination, Range::gt(0));
   m.get("coordination_over", s.coordination_over, {"interior", "all"});
+  m.get("skin", s.skin, {"bare", "linked"});
   m.get("seed", s.seed);
   m.done();
 

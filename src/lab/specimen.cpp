@@ -20,6 +20,7 @@ AssemblyOptions assembly_options(const SpecimenConfig& s) {
   AssemblyOptions o;
   o.coordination = s.coordination;
   o.coordination_over = s.coordination_over == "all" ? CoordinationCount::all : CoordinationCount::interior;
+  o.link_skin = s.skin == "linked";
   o.platen_thickness = s.platen_thickness;
   return o;
 }

@@ -80,6 +80,35 @@ TEST(Assembly, CoordinationProfileAddsUpToTheWholeSpecimen) {
   EXPECT_LT(a.coordination_profile[1].coordination, 12.0);  // the DEs on the faces
 }
 
+// specimen.skin: linked adds links between skin DEs only (each end's own coefficient must reach
+// it), so the interior keeps every link and only those; the skin DEs gain.
+TEST(Assembly, LinkedSkinAddsLinksBetweenSkinDEsOnly) {
+  AssemblyOptions o;
+  const Assembly bare = assemble(specimen, Material{}, o);
+  o.link_skin = true;
+  const Assembly linked = assemble(specimen, Material{}, o);
+  ASSERT_EQ(bare.lambda, linked.lambda);
+  std::vector<int> before(bare.spheres.size()), after(bare.spheres.size());
+  for (const auto& l : bare.links) ++before[l[0]], ++before[l[1]];
+  for (const auto& l : linked.links) ++after[l[0]], ++after[l[1]];
+  double skin_before = 0, skin_after = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (!bare.near_surface[i]) {
+      EXPECT_EQ(after[i], before[i]) << i;
+    } else {
+      EXPECT_GE(after[i], before[i]) << i;
+      skin_before += before[i], skin_after += after[i];
+    }
+  }
+  EXPECT_GT(skin_after, 1.2 * skin_before);
+  EXPECT_EQ(linked.coordination_interior, bare.coordination_interior);
+  for (const auto& l : linked.links) {
+    if (!std::binary_search(bare.links.begin(), bare.links.end(), l)) {
+      EXPECT_TRUE(linked.near_surface[l[0]] && linked.near_surface[l[1]]);
+    }
+  }
+}
+
 TEST(Assembly, SurfaceDistancesGivenAreUsedInTheInputOrder) {
   const double spacing = 0.02, r = spacing / (2 * std::sqrt(2.0));
   const SpherePacking fcc = testing::fcc_packing(4, 4, 4, spacing, r, r, 0.0, 1);
