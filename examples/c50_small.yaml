@@ -24,7 +24,7 @@ material:
 test:
   type: [compression, tension]
   strain_rate: 0.5
-  strain_rate_tension: 0.2         # quasi-static here: 4x 0.05/s changes ft by 0.2 % (README)
+  strain_rate_tension: 0.15        # Ek/Ee 0.67e-3 before the peak (1.2e-3 at 0.2/s)
   stop: {post_peak_stress_ratio: 0.3, max_strain: 0.01}
 targets:
   young_modulus: 30e9

@@ -25,8 +25,8 @@ material:
   mtl: {enabled: true, beta_r: 5, eta: 5}
 test:
   type: [elastic, compression, tension]  # elastic: E and nu below any rolling plasticity
-  strain_rate: 0.5             # compression, 1/s (README "Quasi-static rate")
-  strain_rate_tension: 0.05
+  strain_rate: 0.3             # compression, 1/s: quasi-static for this weaker concrete (Ek/Ee 2.4e-3 at 0.5/s)
+  strain_rate_tension: 0.04
   stop: {post_peak_stress_ratio: 0.3, max_strain: 0.01}
 targets:                       # measured (Table 3; D0.5 from Table 6)
   young_modulus: 25e9

@@ -120,20 +120,8 @@ TEST(UniaxialPhysics, CompressiveStrengthIsSeveralTimesTheTensileStrength) {
   EXPECT_LT(ratio, 14.0);
 }
 
-// The paper's calibration order on this packing (its section 4.4): zeta (with T kept) from tension
-// for ft = 4.7 MPa, then C0 from compression for fc = 67 MPa, beta_r = eta = 5 fixed.
-const std::vector<std::string> recalibrated = {"material.softening=3", "material.cohesion=30e6"};
-
-TEST(UniaxialPhysics, RecalibratedSofteningAndCohesionGiveAConcreteStrengthRatio) {
-  const TestResult& c = run(TestKind::compression, recalibrated).result;
-  const TestResult& t = run(TestKind::tension, recalibrated).result;
-  EXPECT_GE(c.peak_stress / t.peak_stress, 10.0) << "fc " << c.peak_stress << " Pa, ft " << t.peak_stress << " Pa";
-  EXPECT_NEAR(t.peak_stress, 4.7e6, 0.15 * 4.7e6);
-  EXPECT_NEAR(c.peak_stress, 67e6, 0.15 * 67e6);
-  ASSERT_TRUE(c.ductility_D05.has_value());
-  // A stiffer softening (zeta 3 for 13) makes tension snap: the stress halves just past the peak.
-  EXPECT_LT(half_peak_span(run(TestKind::tension, recalibrated)), 0.3 * t.peak_strain);
-}
+// A concrete-like fc/ft (67 / 4.7 = 14.3) on this packing comes from its own parameters: the
+// calibration test (test_calibration.cpp) reaches both strengths within 3 %.
 
 TEST(UniaxialPhysics, TheTestsAreQuasiStatic) {
   for (TestKind kind : {TestKind::compression, TestKind::tension}) {
