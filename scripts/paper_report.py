@@ -68,7 +68,10 @@ def wall_seconds(runs):
     for study in sorted(os.listdir(runs)):
         total = 0.0
         for root, _, files in os.walk(os.path.join(runs, study)):
-            if "summary.json" in files:
+            if "calibration.json" in files:
+                with open(os.path.join(root, "calibration.json")) as f:
+                    total += json.load(f)["wall_seconds"]
+            elif "summary.json" in files and "evaluations" not in root:
                 s = summary(root)
                 total += sum(s[t]["wall_seconds"] for t in ("elastic", "compression", "tension") if t in s)
         if total:
@@ -318,6 +321,51 @@ def table7(runs, md, figures):
     md.append(f"\n![Figure 20](paper-reproduction/{name})\n")
 
 
+def calibrations(runs, md):
+    """Our Tables 5 and 6: each concrete calibrated on this packing (cdem calibrate)."""
+    found = [(key, os.path.join(runs, f"calibrate_{key.replace('_reference', '')}", "calibration.json"))
+             for key in CONCRETES]
+    found = [(k, p) for k, p in found if os.path.exists(p)]
+    if not found:
+        return
+    md.append("## Tables 5 and 6 again: the three concretes calibrated on this packing (`cdem calibrate`)\n")
+    md.append("Beyond the paper: `cdem calibrate examples/calibrate_<concrete>.yaml` (targets: Table 3, D0.5 of "
+              "Table 6, the fib Model Code 2010 G_F = 73 fcm^0.18; tolerances 1 % on E, ν, fc, ft and 10 % on G_F and "
+              "D0.5; βr = 5).\n")
+    md.append("| concrete | E_in (GPa) | ν_in | α | β | γ | T (MPa) | paper | C0 (MPa) | paper | ζ | paper | η | paper |")
+    md.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    results = []
+    for key, path in found:
+        with open(path) as f:
+            j = json.load(f)
+        c, p = CONCRETES[key], j["parameters"]
+        mm = p["micro_macro"]
+        md.append(f"| {c['name']} | {p['young_modulus'] / 1e9:.3f} | {p['poisson_ratio']:.4f} | {mm['alpha']:.3f} | "
+                  f"{mm['beta']:.3f} | {mm['gamma']:.3f} | {p['tension_cutoff'] / 1e6:.3f} | {c['T']} | "
+                  f"{p['cohesion'] / 1e6:.2f} | {c['C0']} | {p['softening']:.2f} | {c['zeta']} | {p['mtl']['eta']:.2f} | 5 |")
+        results.append((c, j))
+    md.append("")
+    md.append("| concrete | E (GPa) | ν | fc (MPa) | error | paper's error | ft (MPa) | error | paper's error | G_F (J/m²) "
+              "| D0.5 (1e-3) | measured | error | paper's error | tests | wall (s) | converged |")
+    md.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+              "| ---: | --- |")
+    for c, j in results:
+        a, t = j["achieved"], j["targets"]
+
+        def e(k):
+            return f"{100 * j['errors'][k]:+.2f} %" if j["errors"].get(k) is not None else "–"
+        d = a["ductility_D05"]
+        md.append(f"| {c['name']} | {a['young_modulus'] / 1e9:.3f} | {a['poisson_ratio']:.4f} | "
+                  f"{a['compressive_strength'] / 1e6:.2f} | {e('compressive_strength')} | "
+                  f"{abs(err(c['fc_num'], c['fc'])):.1f} % | {a['tensile_strength'] / 1e6:.3f} | {e('tensile_strength')} | "
+                  f"{abs(err(c['ft_num'], c['ft'])):.1f} % | {a['fracture_energy'] or float('nan'):.0f} | "
+                  f"{d * 1e3 if d else float('nan'):.3f} | {c['D05']} | {e('ductility_D05')} | "
+                  f"{abs(c['D05_num'] - c['D05']) / c['D05_num'] * 100:.0f} % | {len(j['evaluations'])} | "
+                  f"{j['wall_seconds']:.0f} | {'yes' if j['converged'] else 'no: ' + j.get('stopped', '')} |")
+    md.append("\nThe paper's D0.5 errors are relative to its simulated value (Table 6's arithmetic); ours to the "
+              "measured one.\n")
+
+
 def main(runs, out_md, figures):
     os.makedirs(figures, exist_ok=True)
     try:
@@ -337,6 +385,7 @@ def main(runs, out_md, figures):
     table6(runs, md, figures)
     table7(runs, md, figures)
     figures_curves(runs, md, figures)
+    calibrations(runs, md)
     seconds = wall_seconds(runs)
     md.append("## Cost\n")
     md.append("| study | wall time of its tests (s) |")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the paper's tables and figures (Omar & Daudeville 2026, Tables 1, 2, 4, 6, 7 and
-# Figures 8-11, 15-17, 20) with the paper's own parameters on cdem's packing, and writes
-# docs/paper-reproduction.md with its figures in docs/paper-reproduction/.
+# Figures 8-11, 15-17, 20) with the paper's own parameters on cdem's packing, then calibrates its
+# three concretes on this packing (Tables 5 and 6 again), and writes docs/paper-reproduction.md with
+# its figures in docs/paper-reproduction/.
 #
 #   scripts/reproduce-paper.sh [--threads N] [--out DIR] [--fresh]
 #
@@ -70,6 +71,10 @@ study fig15_beta_r sweep "$c50" --set test.type=compression "${preliminary[@]}" 
 study fig15_eta sweep "$c50" --set test.type=compression "${preliminary[@]}" --vary material.mtl.eta=1,5,10
 # Figure 16: tension without the MTL (with it: table6_c50_reference).
 study fig16 run "$c50" --set test.type=tension "${base[@]}"
+# Beyond the paper: each concrete calibrated on this packing (cdem calibrate), our Tables 5 and 6.
+for concrete in c50 r30a7_dry r30a7_wet42; do
+  study "calibrate_$concrete" calibrate "examples/calibrate_$concrete.yaml"
+done
 
 /usr/bin/python3 scripts/paper_report.py "$out" docs/paper-reproduction.md docs/paper-reproduction
 echo "reproduce-paper: -> docs/paper-reproduction.md (figures in docs/paper-reproduction/), runs in $out/" >&2

@@ -26,7 +26,7 @@ namespace {
 
 struct CalibrateOptions {
   std::string file, out_dir;
-  bool resume = false;
+  bool resume = false, quiet = false;
   CommonOptions common;
 };
 
@@ -92,7 +92,9 @@ void run_calibration(const CalibrateOptions& o) {
   CalibrationOutcome outcome;
   std::string failure;
   try {
-    outcome = calibrate(ev, targets, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
+    outcome = calibrate(ev, targets, [&](const std::string& line) {
+      if (!o.quiet) fmt::print(stderr, "{}\n", line);
+    });
   } catch (const RunError& e) {
     outcome.stopped = e.what();
     failure = e.what();
@@ -121,6 +123,7 @@ void add_calibrate_command(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   cmd->add_flag("--resume", opt->resume, "Reuse the tests already run in DIR/evaluations (the same parameters result)");
+  cmd->add_flag("-q,--quiet", opt->quiet, "No line per test on stderr");
   add_common_options(*cmd, opt->common);
   cmd->callback([opt] {
     apply_threads(opt->common);

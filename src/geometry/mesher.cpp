@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "geometry/cad_surface.hpp"
 #include "geometry/gmsh_session.hpp"
+#include "geometry/grid_jitter.hpp"
 #include "geometry/mesh_topology.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -177,6 +178,11 @@ MeshedGeometry mesh_box(const SpecimenConfig& s) {
   });
   MeshedGeometry g;
   g.mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
+  if (s.box_mesh == "structured" && s.mesh_jitter > 0) {
+    std::array<long, 3> cells{};
+    for (int k = 0; k < 3; ++k) cells[k] = std::max(1L, std::lround(s.size[k] / h));
+    jitter_grid_nodes(g.mesh, s.size, cells, s.mesh_jitter, s.seed);
+  }
   check_tet_mesh(g.mesh, source);
   return g;
 }

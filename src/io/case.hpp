@@ -21,6 +21,8 @@ struct SpecimenConfig {
   double tets_per_width = 4;                    // mesh density across the smallest width
   std::optional<double> element_size;           // m; overrides tets_per_width when given
   std::string box_mesh = "structured";          // box: structured (a grid of cells of six tets) | unstructured
+  double mesh_jitter = 0;                       // structured box: nodes moved by up to this fraction of a cell,
+                                                // drawn from the seed (geometry/grid_jitter.hpp)
   double radius_ratio = 3;                      // rmax / rmin
   double target_compactness = 0.615;            // densification stops at this DE volume / specimen volume (0: none);
                                                 // 0.615 gives the paper's reference prism (about 8 600 DEs at 0.60)
@@ -82,6 +84,8 @@ struct SolverConfig {
   double local_damping = 0.2;      // Cundall lambda_d (MODEL.md 1.8, 2)
   double time_step_safety = 0.6;   // s (a fraction, no unit) of the critical step, rotation included
   double verlet_skin = 0.1;        // contact-detection skin, as a fraction of the mean radius
+  double rotational_inertia_scale = 1;  // the DEs' I = (2/5) m R^2 times this: a larger rotational inertia
+                                        // lengthens the time step the MTL's rolling stiffness sets
 };
 
 struct Case {

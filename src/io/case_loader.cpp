@@ -36,6 +36,8 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   m.get("element_size", s.element_size, Range::gt(0));
   if (m.get("box_mesh", s.box_mesh, {"structured", "unstructured"}) && s.shape != "box")
     m.fail("box_mesh", fmt::format("applies to shape box only (this specimen's shape is {}): remove the key", s.shape));
+  if (m.get("mesh_jitter", s.mesh_jitter, Range::in("[]", 0, 0.15)) && (s.shape != "box" || s.box_mesh != "structured"))
+    m.fail("mesh_jitter", "applies to the structured box mesh only (shape: box, box_mesh: structured): remove the key");
   m.get("radius_ratio", s.radius_ratio, Range::ge(1));
   m.get("target_compactness", s.target_compactness, Range::in("[)", 0, 1));
   m.get("platen_thickness", s.platen_thickness, Range::ge(0));
@@ -151,6 +153,7 @@ SolverConfig read_solver(yaml::Map m) {
   m.get("local_damping", s.local_damping, Range::in("[)", 0, 1));
   m.get("time_step_safety", s.time_step_safety, Range::in("(]", 0, 1));
   m.get("verlet_skin", s.verlet_skin, Range::gt(0));
+  m.get("rotational_inertia_scale", s.rotational_inertia_scale, Range::in("[]", 1, 1000));
   m.done();
   return s;
 }

@@ -69,6 +69,8 @@ nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
   if (r.kind == TestKind::tension) {
     j["fracture_energy"] = r.fracture_energy ? nlohmann::ordered_json(*r.fracture_energy) : nlohmann::ordered_json();
     j["fracture_energy_end_stress"] = r.fracture_energy_end_stress;
+    j["fracture_energy_dissipated"] = r.fracture_energy_dissipated ? nlohmann::ordered_json(*r.fracture_energy_dissipated)
+                                                                   : nlohmann::ordered_json();
   }
   j["steps"] = r.steps;
   j["wall_seconds"] = wall_seconds;

@@ -54,6 +54,8 @@ Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirect
   const double rho = c.material.density / a.compactness;
   Particles p;
   for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
+  // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
+  for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;

@@ -9,6 +9,8 @@
 
 #include "core/error.hpp"
 #include "lab/measurements.hpp"
+#include "laws/energy.hpp"
+#include "laws/stiffness.hpp"
 
 namespace cdem {
 
@@ -167,6 +169,12 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
     const FractureEnergy g = fracture_energy(strain, stress, r.young_modulus_platen, geometry_.net_length);
     r.fracture_energy = g.energy;
     r.fracture_energy_end_stress = g.end_stress;
+    // What the links dissipated in cracking, free of the energy a snap-back gives to the damping.
+    const LawSettings settings = law_settings(sim_.material());
+    double dissipated = 0;
+    for (std::size_t k = 0; k < sim_.links().size(); ++k)
+      dissipated += normal_dissipated_energy(sim_.links().constants(k), settings, sim_.links().history(k));
+    r.fracture_energy_dissipated = dissipated / geometry_.area;
   }
 
   // The quasi-static window: the pre-peak rows from limits.window x peak on; for the elastic test,

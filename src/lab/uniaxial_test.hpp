@@ -51,6 +51,7 @@ struct TestResult {
   std::optional<double> ductility_D05;  // compression, when the curve fell to 0.5 peak
   std::optional<double> fracture_energy;      // tension: post-peak work per area, J/m^2 (lab/measurements.hpp)
   double fracture_energy_end_stress = 0;      // the curve's last stress / peak: the tail beyond is not counted
+  std::optional<double> fracture_energy_dissipated;  // tension: the links' cracking dissipation per area, J/m^2
   std::uint64_t broken_tensile = 0, broken_shear = 0, links = 0, contacts_created = 0;
   double max_kinetic_ratio = 0, max_reaction_difference = 0;  // over the quasi-static window
   bool quasi_static = true;

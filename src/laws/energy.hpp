@@ -1,5 +1,7 @@
 // Recoverable elastic energy held by one interaction, for energy checks and the quasi-static ratio.
 #pragma once
+#include <algorithm>
+
 #include "laws/cohesive_normal.hpp"
 #include "laws/interaction.hpp"
 
@@ -30,6 +32,29 @@ inline double interaction_elastic_energy(double distance, const InteractionConst
     energy += c.rolling_stiffness * norm2(elastic);
   }
   return energy;
+}
+
+// The energy the normal law of a cohesive link has dissipated (MODEL.md 1.4): the work done on it up
+// to its largest opening kappa, less what its secant unloading would give back. delta_e = T Sint / Kn,
+// delta_max = (1 + zeta) delta_e:
+//   intact (kappa <= delta_e)                 0;
+//   damaged, W(kappa) - Kn2 kappa^2 / 2        W(kappa) = Fmax delta_e / 2 + (Kn/zeta) [delta_max (kappa - delta_e)
+//                                              - (kappa^2 - delta_e^2) / 2], Kn2 = (Kn/zeta)(delta_max - kappa)/kappa;
+//   broken in tension                          Fmax delta_max / 2, the whole triangle;
+//   broken in shear                            W(kappa at the break): what it stored is lost with it.
+// Contacts and never-linked pairs dissipate nothing here (their friction is not counted).
+inline double normal_dissipated_energy(const InteractionConstants& c, const LawSettings& s, const InteractionHistory& h) {
+  if (h.state == InteractionState::none || h.state == InteractionState::contact) return 0.0;
+  const double kn = c.normal_stiffness, f_max = s.tension_cutoff * c.interaction_area;
+  const double d_e = f_max / kn, d_max = (1 + s.softening) * d_e;
+  if (h.state == InteractionState::broken && h.failure == FailureMode::tensile) return 0.5 * f_max * d_max;
+  const double kappa = std::min(h.max_opening, d_max);
+  if (!(kappa > d_e)) return 0.0;
+  if (!(s.softening > 0)) return 0.5 * f_max * d_e;  // no softening branch: the peak is the break
+  const double loading = 0.5 * f_max * d_e + kn / s.softening * (d_max * (kappa - d_e) - 0.5 * (kappa * kappa - d_e * d_e));
+  if (h.state == InteractionState::broken) return loading;
+  const double secant = kn / s.softening * (d_max - kappa) / kappa;
+  return loading - 0.5 * secant * kappa * kappa;
 }
 
 }  // namespace cdem

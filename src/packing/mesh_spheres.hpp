@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "packing/mesh_info.hpp"
-#include "packing/random.hpp"
+#include "core/random.hpp"
 #include "packing/spatial_grid.hpp"
 
 namespace cdem::packing {

@@ -128,6 +128,29 @@ TEST(EnergyLaw, SofteningDissipatesTheAreaAboveTheSecant) {
   EXPECT_NEAR(p.work - p.elastic_energy(), area - 0.5 * kn2 * kappa * kappa, 1e-9 * area) << "dissipated";
 }
 
+// normal_dissipated_energy closes the balance: the work done on the link is what it stores plus what
+// it dissipated, on the envelope, down the secant, and once broken (the whole triangle).
+TEST(EnergyLaw, DissipatedEnergyIsTheWorkLessTheStoredEnergy) {
+  PairDriver p = cohesive_pair(kRadius, kRadius);
+  const double de = p.peak_opening(), dmax = p.rupture_opening(), h = de / 50;
+  const double triangle = 0.5 * p.settings.tension_cutoff * p.constants.interaction_area * dmax;
+  auto dissipated = [&] { return normal_dissipated_energy(p.constants, p.settings, p.history); };
+  for (int k = 0; k < 40; ++k) p.step({h, 0, 0});  // before the peak: nothing dissipated
+  EXPECT_EQ(dissipated(), 0.0);
+  for (int k = 0; k < 210; ++k) p.step({h, 0, 0});  // kappa = 5 delta_e
+  EXPECT_NEAR(p.work - p.elastic_energy(), dissipated(), 1e-9 * triangle);
+  EXPECT_GT(dissipated(), 0.0);
+  for (int k = 0; k < 125; ++k) p.step({-h, 0, 0});  // unloading dissipates nothing more
+  EXPECT_NEAR(p.work - p.elastic_energy(), dissipated(), 1e-9 * triangle);
+  const double before = dissipated();
+  for (int k = 0; k < 125; ++k) p.step({h, 0, 0});  // reloading up the secant neither
+  EXPECT_NEAR(dissipated(), before, 1e-12 * triangle);
+  while (p.history.state != InteractionState::broken) p.step({h, 0, 0});
+  EXPECT_EQ(p.history.failure, FailureMode::tensile);
+  EXPECT_DOUBLE_EQ(dissipated(), triangle);
+  EXPECT_NEAR(p.work, triangle, 0.01 * triangle);  // the last step overshoots delta_max by < h
+}
+
 TEST(EnergyLaw, NothingStoredByAnOpenBrokenLinkOrAnApartPair) {
   PairDriver p = cohesive_pair(kRadius, kRadius);
   p.step({1.01 * p.rupture_opening(), 0, 0});

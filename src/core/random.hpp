@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-namespace cdem::packing {
+namespace cdem {
 
 class Uniform {
  public:
@@ -16,4 +16,4 @@ class Uniform {
   std::mt19937_64 engine_;
 };
 
-}  // namespace cdem::packing
+}  // namespace cdem
