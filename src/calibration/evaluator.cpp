@@ -24,7 +24,8 @@ Measured measured_of(const TestResult& r) {
   m.peak_stress = r.peak_stress;
   m.peak_strain = r.peak_strain;
   m.ductility_D05 = r.ductility_D05;
-  m.fracture_energy = r.fracture_energy;
+  m.fracture_energy = r.fracture_energy_dissipated;
+  m.post_peak_work = r.fracture_energy;
   m.steps = r.steps;
   m.quasi_static = r.quasi_static;
   return m;
@@ -62,6 +63,7 @@ nlohmann::ordered_json measured_json(const Measured& m) {
   j["peak_strain"] = m.peak_strain;
   j["ductility_D05"] = m.ductility_D05 ? nlohmann::ordered_json(*m.ductility_D05) : nlohmann::ordered_json();
   j["fracture_energy"] = m.fracture_energy ? nlohmann::ordered_json(*m.fracture_energy) : nlohmann::ordered_json();
+  j["post_peak_work"] = m.post_peak_work ? nlohmann::ordered_json(*m.post_peak_work) : nlohmann::ordered_json();
   j["steps"] = m.steps;
   j["quasi_static"] = m.quasi_static;
   return j;
@@ -108,6 +110,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
       e.measured.peak_strain = m.at("peak_strain");
       e.measured.ductility_D05 = optional_number(m, "ductility_D05");
       e.measured.fracture_energy = optional_number(m, "fracture_energy");
+      e.measured.post_peak_work = optional_number(m, "post_peak_work");
       e.measured.steps = m.at("steps");
       e.measured.quasi_static = m.at("quasi_static");
       e.wall_seconds = j.at("wall_seconds");

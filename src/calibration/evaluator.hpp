@@ -22,7 +22,8 @@ struct Measured {
   double young_modulus = 0, poisson_ratio = 0;  // Pa, -
   double peak_stress = 0, peak_strain = 0;      // Pa, -
   std::optional<double> ductility_D05;          // compression
-  std::optional<double> fracture_energy;        // tension, J/m^2
+  std::optional<double> fracture_energy;        // tension: the links' cracking dissipation per area, J/m^2
+  std::optional<double> post_peak_work;         // tension: the curve's post-peak work on the crack opening, J/m^2
   std::uint64_t steps = 0;
   bool quasi_static = true;
 };
