@@ -5,9 +5,12 @@
 # The main job:
 #   - every examples/law_*.yaml through `build/cdem law` into out/law/<name>/ (one line per law);
 #   - the paper's reference specimen through `build/cdem pack` into out/pack/;
-#   - the reference C50 compression and tension tests (paper's parameters, reference specimen):
-#     `build/cdem run examples/c50_reference.yaml -o out/c50_reference`, which prints E, nu, fc, ft,
-#     D0.5 against the measured values and writes curves, plots and ParaView files there.
+#   - the calibrated C50 on the reference specimen (its parameters from `cdem calibrate
+#     examples/calibrate_c50.yaml`): `build/cdem run examples/c50_calibrated.yaml -o out/c50_calibrated`,
+#     which prints E, nu, fc, ft, D0.5 against the measured values (within the calibration's
+#     tolerances) and writes curves, plots and ParaView files there;
+#   - the same tests with the paper's own parameters: `build/cdem run examples/c50_reference.yaml
+#     -o out/c50_reference`.
 # The command line stays `scripts/main-job.sh`; extra arguments (e.g. --threads 2) are passed to
 # every cdem command.
 set -euo pipefail
@@ -33,9 +36,12 @@ done
 echo "main-job: the paper's reference specimen (cdem pack examples/specimen_c50_box.yaml -> out/pack/)"
 "$cdem" pack examples/specimen_c50_box.yaml -o out/pack "$@" || { status=$?; echo "main-job: pack failed (exit $status)" >&2; }
 
-reference=examples/c50_reference.yaml
-echo "main-job: reference C50 tests (cdem run $reference -> out/c50_reference/), a few minutes on 2 cores"
-start=$(date +%s)
-"$cdem" run "$reference" -o out/c50_reference "$@" || { status=$?; echo "main-job: $reference failed (exit $status)" >&2; }
-echo "main-job: reference tests took $(( $(date +%s) - start )) s; curves, plots and damage.pvd in out/c50_reference/{compression,tension}/"
+for name in c50_calibrated c50_reference; do
+  case=examples/$name.yaml
+  what="the calibrated C50"; [ "$name" = c50_reference ] && what="C50 with the paper's parameters"
+  echo "main-job: $what (cdem run $case -> out/$name/), 1-2 minutes on 2 cores"
+  start=$(date +%s)
+  "$cdem" run "$case" -o "out/$name" "$@" || { status=$?; echo "main-job: $case failed (exit $status)" >&2; }
+  echo "main-job: $name took $(( $(date +%s) - start )) s; curves, plots and damage.pvd in out/$name/{elastic,compression,tension}/"
+done
 exit "$status"
