@@ -91,6 +91,7 @@ void run_calibration(const CalibrateOptions& o) {
   Evaluator ev(c, std::move(packing), o.out_dir, identity(o, c), c.calibration.max_runs, o.resume);
   CalibrationOutcome outcome;
   std::string failure;
+  bool bad_input = false;
   try {
     outcome = calibrate(ev, targets, [&](const std::string& line) {
       if (!o.quiet) fmt::print(stderr, "{}\n", line);
@@ -98,14 +99,19 @@ void run_calibration(const CalibrateOptions& o) {
   } catch (const RunError& e) {
     outcome.stopped = e.what();
     failure = e.what();
-    if (!ev.evaluations().empty()) outcome.material = ev.evaluations().back().material;
+  } catch (const InputError& e) {  // a target out of reach: the tests that showed it are kept
+    outcome.stopped = e.what();
+    failure = e.what();
+    bad_input = true;
   }
+  if (!failure.empty()) outcome.material = ev.evaluations().empty() ? c.material : ev.evaluations().back().material;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall};
   write_outputs(o, record, ev);
   fmt::print("{}", calibration_table(record));
   fmt::print("calibrate: {} tests in {:.0f} s -> {}/calibration.json, calibrated.yaml, report.md\n", ev.evaluations().size(),
              wall, o.out_dir);
+  if (bad_input) throw InputError(failure);
   if (!failure.empty()) throw RunError(failure);
   if (!outcome.converged)
     throw RunError(fmt::format("{}; the best point so far is in {}/calibration.json (continue with --resume after raising "

@@ -76,8 +76,9 @@ class Calibration {
   }
 
  private:
-  Measured test(const std::string& stage, TestKind kind, const std::string& parameters) {
-    const Evaluation e = ev_.run(stage, m_, kind);
+  Measured test(const std::string& stage, TestKind kind, const std::string& parameters,
+               std::optional<double> stop_after_peak = std::nullopt) {
+    const Evaluation e = ev_.run(stage, m_, kind, stop_after_peak);
     const Measured& r = e.measured;
     std::string result;
     switch (kind) {
@@ -200,12 +201,14 @@ class Calibration {
     throw RunError("T and zeta did not meet ft and G_F together in 4 rounds: loosen calibration.tolerance");
   }
 
-  double compressive_strength(const std::string& stage) {
+  // C0 for fc. The strength stage needs the peak only: its tests stop at 0.9 of it, past the peak
+  // (about 40 % fewer steps); the ductility stage's run on to D0.5.
+  double compressive_strength(const std::string& stage, std::optional<double> stop_after_peak) {
     return solve({"material.cohesion", "fc", t_.compressive_strength, cfg_.bounds_cohesion[0], cfg_.bounds_cohesion[1],
                   m_.cohesion, cfg_.tolerance_compressive_strength, 8, true},
                  [&](double x) {
                    m_.cohesion = x;
-                   return test(stage, TestKind::compression, strength_parameters()).peak_stress;
+                   return test(stage, TestKind::compression, strength_parameters(), stop_after_peak).peak_stress;
                  });
   }
 
@@ -213,7 +216,7 @@ class Calibration {
   void strength_stage() {
     for (int round = 0; round < 3; ++round) {
       tension_parameters();
-      m_.cohesion = compressive_strength("strength");
+      m_.cohesion = compressive_strength("strength", 0.9);
       const Measured r = test("strength", TestKind::tension, strength_parameters());
       if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength)) return;
     }
@@ -223,8 +226,10 @@ class Calibration {
   // eta for D0.5, C0 again for fc; then T and zeta again if ft moved.
   void ductility_stage() {
     for (int round = 0; round < 3; ++round) {
+      // D0.5, a post-peak measure, scatters by about a tenth from one eta to the next (1.89, 1.73, 1.95e-3
+      // at eta 8.7, 10.5, 12.7 for R30A7 dry): reversals within twice the tolerance are scatter.
       m_.mtl.eta = solve({"material.mtl.eta", "D0.5", *t_.ductility_D05, cfg_.bounds_eta[0], cfg_.bounds_eta[1], m_.mtl.eta,
-                          cfg_.tolerance_ductility_D05, 8, true},
+                          cfg_.tolerance_ductility_D05, 8, true, 2 * cfg_.tolerance_ductility_D05 * *t_.ductility_D05},
                          [&](double x) {
                            m_.mtl.eta = x;
                            const Measured r = test("ductility", TestKind::compression, strength_parameters());
@@ -233,7 +238,7 @@ class Calibration {
                                             "(raise test.stop.max_strain)");
                            return *r.ductility_D05;
                          });
-      m_.cohesion = compressive_strength("ductility");
+      m_.cohesion = compressive_strength("ductility", std::nullopt);
       const Measured c = test("ductility", TestKind::compression, strength_parameters());
       const Measured t = test("ductility", TestKind::tension, strength_parameters());
       const bool ft_ok = within(t.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength);

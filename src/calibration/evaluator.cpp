@@ -76,9 +76,11 @@ Evaluator::Evaluator(const Case& base, SpecimenPacking packing, std::string out_
   ensure_directory(dir_);
 }
 
-Evaluation Evaluator::run(const std::string& stage, const Material& material, TestKind kind) {
+Evaluation Evaluator::run(const std::string& stage, const Material& material, TestKind kind,
+                          std::optional<double> stop_after_peak) {
   // JSON numbers round-trip exactly: the key changes with any bit of any value.
   std::string text = identity_ + "\ntest " + to_string(kind);
+  if (stop_after_peak) text += fmt::format("\nstop after the peak at {}", nlohmann::json(*stop_after_peak).dump());
   const auto mj = material_json(material);
   for (const auto& [k, v] : mj.items()) text += "\n" + k + " " + v.dump();
   const std::string key = fmt::format("{:016x}", fingerprint_of(text));
@@ -124,6 +126,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   const auto t0 = std::chrono::steady_clock::now();
   Case c = base_;
   c.material = material;
+  if (stop_after_peak) c.test.post_peak_stress_ratio = *stop_after_peak;
   const SpecimenBuild b = assemble_specimen(packing_, material);
   UniaxialTest test(b.assembly, c, kind);
   while (!test.advance(1u << 20, {})) {

@@ -52,7 +52,10 @@ class Evaluator {
             bool resume);
 
   // Runs (or reads back) the test of `kind` with `material`; throws RunCapReached beyond max_runs.
-  Evaluation run(const std::string& stage, const Material& material, TestKind kind);
+  // `stop_after_peak`: stop a compression test once its stress falls below this fraction of the
+  // peak (0.9: the peak is passed, D0.5 not reached), instead of the case's post_peak_stress_ratio.
+  Evaluation run(const std::string& stage, const Material& material, TestKind kind,
+                 std::optional<double> stop_after_peak = std::nullopt);
   // The curve.csv of an evaluation (DESIGN.md's columns).
   std::string curve_path(const Evaluation& e) const { return dir_ + "/" + e.key + ".curve.csv"; }
 

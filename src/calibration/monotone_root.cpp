@@ -19,7 +19,7 @@ void check_monotone(const RootProblem& p, std::vector<RootSample> s) {
   std::size_t last = 0;  // the sample that set the sign
   for (std::size_t k = 1; k < s.size(); ++k) {
     const double dy = s[k].y - s[k - 1].y;
-    if (dy == 0) continue;
+    if (std::abs(dy) <= p.noise) continue;
     const int d = dy > 0 ? 1 : -1;
     if (sign != 0 && d != sign)
       throw RootError(fmt::format("{} is not monotone in {}: {} = {:.6g} at {:.6g}, {:.6g} at {:.6g}, {:.6g} at {:.6g}; "

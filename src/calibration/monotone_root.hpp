@@ -22,6 +22,7 @@ struct RootProblem {
   double tolerance = 0.01;          // |f - target| <= tolerance |target|
   int max_evaluations = 8;
   bool proportional_start = true;   // second point x1 = x0 target / f(x0); else a 10 % step
+  double noise = 0;                 // a reversal smaller than this is scatter, not a non-monotone response
 };
 
 struct RootResult {

@@ -89,6 +89,26 @@ TEST(MonotoneRoot, NonMonotoneResponseStops) {
   }
 }
 
+// A response with scatter: the D0.5 (1e-3) that R30A7 dry gave at eta = 5, 12.7, 10.5, 8.7 in that
+// order. Without a noise allowance the last reversal stops the search; with twice the tolerance
+// (2 x 10 % of the target, as the ductility stage allows) it goes on to a point within the tolerance.
+TEST(MonotoneRoot, ScatterWithinTheNoiseAllowanceIsNotANonMonotoneResponse) {
+  const std::vector<double> measured = {0.612, 1.95, 1.73, 1.89};
+  auto replay = [&](int& calls) {
+    return [&](double x) { return calls < 4 ? measured[calls++] : (++calls, 0.612 + (x - 5) * 0.30); };
+  };
+  int calls = 0;
+  RootProblem p{"eta", "D0.5", 1.56, 0.5, 20, 5, 0.10, 12, true, 0.0};
+  EXPECT_THROW(find_monotone_root(p, replay(calls)), RootError);
+  EXPECT_EQ(calls, 4);
+  calls = 0;
+  p.noise = 2 * 0.10 * 1.56;
+  const RootResult r = find_monotone_root(p, replay(calls));
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(calls, 4);
+  EXPECT_NEAR(r.best.y, 1.56, 0.156);
+}
+
 TEST(MonotoneRoot, StopsAtTheEvaluationCapWithTheBestPoint) {
   RootProblem p{"x", "y", 10, 0, 100, 1, 1e-9, 3, false};
   const RootResult r = find_monotone_root(p, [](double x) { return x * x * x; });

@@ -94,6 +94,40 @@ TEST(Mesher, StructuredBoxIsAGridOfSixTetCells) {
   EXPECT_EQ(mesh_specimen(s).tets.size(), 6u * 16 * 7 * 7);
 }
 
+// specimen.mesh_jitter: the seed moves the grid's nodes (a face node within its face), the tets stay
+// valid and fill the same box; the same seed gives the same mesh, another seed another one.
+TEST(Mesher, JitteredGridKeepsTheBoxAndFollowsTheSeed) {
+  const TetMesh grid = mesh_specimen(box());
+  SpecimenConfig s = box();
+  s.mesh_jitter = 0.15;
+  const TetMesh a = mesh_specimen(s), again = mesh_specimen(s);
+  s.seed = 2;
+  const TetMesh b = mesh_specimen(s);
+  for (const TetMesh* m : {&a, &b}) {
+    expect_valid(*m);
+    EXPECT_NEAR(total_volume(*m), 0.018, 1e-9 * 0.018);
+  }
+  ASSERT_EQ(a.nodes.size(), grid.nodes.size());
+  const double size[3] = {0.45, 0.20, 0.20};
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < grid.nodes.size(); ++i) {
+    EXPECT_EQ(a.nodes[i], again.nodes[i]);
+    for (int k = 0; k < 3; ++k) {
+      const double g = grid.nodes[i][k], d = a.nodes[i][k] - g;
+      if (g < 1e-12 || g > size[k] - 1e-12) {
+        EXPECT_EQ(d, 0.0) << "a node on a face left it";
+      } else {
+        EXPECT_LE(std::abs(d), 0.15 * 0.05 + 1e-12);
+        moved += d != 0;
+      }
+    }
+  }
+  EXPECT_GT(moved, grid.nodes.size() / 2);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) differ += !(a.nodes[i] == b.nodes[i]);
+  EXPECT_GT(differ, a.nodes.size() / 2);
+}
+
 TEST(Mesher, UnstructuredBoxOnRequest) {
   SpecimenConfig s = box();
   s.box_mesh = "unstructured";

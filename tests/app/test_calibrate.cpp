@@ -1,0 +1,72 @@
+// `cdem calibrate` on bad input: the missing targets named (exit 2, before any test), a Poisson's
+// ratio the packing cannot reach refused with the range the identification tests gave (exit 2),
+// and calibration.json written with the tests that ran; a bad calibration key names itself.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_runner.hpp"
+#include "io/yaml_test_files.hpp"
+
+namespace cdem {
+namespace {
+
+using test::TempDir;
+
+// A few hundred DEs: an elastic test takes a fraction of a second.
+const char* tiny_case = R"(specimen:
+  shape: box
+  size: [0.12, 0.06, 0.06]
+  element_size: 0.04
+  platen_thickness: 0.012
+targets:
+  young_modulus: 30e9
+  poisson_ratio: 0.2
+  compressive_strength: 67e6
+  tensile_strength: 4.7e6
+calibration:
+  stiffness_ratios: [0, 0.5, 1]
+output:
+  progress_every_seconds: 0
+)";
+
+void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+TEST(CalibrateCommand, MissingTargetsAreNamedBeforeAnyTest) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  const CliRun r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set targets.tensile_strength=null "
+                                        "--set targets.young_modulus=null");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("targets.young_modulus, targets.tensile_strength"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out/evaluations"));
+}
+
+TEST(CalibrateCommand, AnUnreachablePoissonRatioGivesTheRangeReached) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  const CliRun r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set targets.poisson_ratio=0.35 --threads 1");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("targets.poisson_ratio = 0.35 is out of reach"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gave nu from"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "out/calibration.json"));
+  EXPECT_FALSE(j["converged"].get<bool>());
+  EXPECT_EQ(j["evaluations"].size(), 3u);  // the three identification tests
+}
+
+TEST(CalibrateCommand, BadCalibrationKeysNameThemselves) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  CliRun r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set calibration.tolerance.young_modulu=0.02");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("did you mean 'young_modulus'"), std::string::npos) << r.err;
+  r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set calibration.stiffness_ratios=[0.2,0.2,0.2]");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("at least 3 distinct"), std::string::npos) << r.err;
+  r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set calibration.bounds.cohesion=[5e6,1e6]");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("calibration.bounds.cohesion"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace cdem
