@@ -366,6 +366,40 @@ def calibrations(runs, md):
               "measured one.\n")
 
 
+def seeds(runs, md):
+    """The calibrated C50 on five jittered grids: mean and standard deviation of E, nu, fc, ft, D0.5."""
+    folder = os.path.join(runs, "seeds_c50")
+    if not os.path.exists(os.path.join(folder, "sweep.csv")):
+        return
+    rows = read_sweep(folder)
+    by = {t: [r for r in rows if r["test"] == t] for t in ("elastic", "compression", "tension")}
+    values = {"E (GPa)": [float(r["young_modulus"]) / 1e9 for r in by["elastic"]],
+              "ν": [float(r["poisson_ratio"]) for r in by["elastic"]],
+              "fc (MPa)": [float(r["peak_stress"]) / 1e6 for r in by["compression"]],
+              "ft (MPa)": [float(r["peak_stress"]) / 1e6 for r in by["tension"]],
+              "D0.5 (1e-3)": [float(r["ductility_D05"]) * 1e3 for r in by["compression"] if r["ductility_D05"]]}
+    md.append("## Scatter over packings: the calibrated C50 on five seeds\n")
+    md.append("`cdem sweep out/paper/calibrate_c50/calibrated.yaml --set specimen.mesh_jitter=0.1 --vary "
+              "specimen.seed=1,2,3,4,5`: the grid's nodes moved by up to a tenth of a cell, a different packing per "
+              "seed (on the exact grid the seed changes nothing). The calibration point is the exact grid.\n")
+    path = os.path.join(runs, "calibrate_c50", "calibration.json")
+    achieved = json.load(open(path))["achieved"] if os.path.exists(path) else {}
+    exact = {"E (GPa)": achieved.get("young_modulus", 0) / 1e9, "ν": achieved.get("poisson_ratio", 0),
+             "fc (MPa)": achieved.get("compressive_strength", 0) / 1e6,
+             "ft (MPa)": achieved.get("tensile_strength", 0) / 1e6,
+             "D0.5 (1e-3)": (achieved.get("ductility_D05") or 0) * 1e3}
+    md.append("| quantity | seeds 1-5 | mean | sd | sd / mean | exact grid (calibrated) |")
+    md.append("| --- | --- | ---: | ---: | ---: | ---: |")
+    for k, v in values.items():
+        if not v:
+            continue
+        a = np.asarray(v)
+        sd = a.std(ddof=1) if len(a) > 1 else 0.0
+        md.append(f"| {k} | {', '.join(f'{x:.4g}' for x in a)} | {a.mean():.4g} | {sd:.3g} | {100 * sd / a.mean():.1f} % | "
+                  f"{exact[k]:.4g} |")
+    md.append("")
+
+
 def main(runs, out_md, figures):
     os.makedirs(figures, exist_ok=True)
     try:
@@ -386,6 +420,7 @@ def main(runs, out_md, figures):
     table7(runs, md, figures)
     figures_curves(runs, md, figures)
     calibrations(runs, md)
+    seeds(runs, md)
     seconds = wall_seconds(runs)
     md.append("## Cost\n")
     md.append("| study | wall time of its tests (s) |")

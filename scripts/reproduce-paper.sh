@@ -75,6 +75,9 @@ study fig16 run "$c50" --set test.type=tension "${base[@]}"
 for concrete in c50 r30a7_dry r30a7_wet42; do
   study "calibrate_$concrete" calibrate "examples/calibrate_$concrete.yaml"
 done
+# The scatter over packings: the calibrated C50 on five grids whose nodes the seed moves by up to a
+# tenth of a cell (specimen.mesh_jitter; on the exact grid every seed gives the same packing).
+study seeds_c50 sweep "$out/calibrate_c50/calibrated.yaml" --set specimen.mesh_jitter=0.1 --vary specimen.seed=1,2,3,4,5
 
 /usr/bin/python3 scripts/paper_report.py "$out" docs/paper-reproduction.md docs/paper-reproduction
 echo "reproduce-paper: -> docs/paper-reproduction.md (figures in docs/paper-reproduction/), runs in $out/" >&2

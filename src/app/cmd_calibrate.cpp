@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/run_case.hpp"
 #include "calibration/calibrate.hpp"
 #include "calibration/evaluator.hpp"
 #include "calibration/report.hpp"
@@ -29,23 +30,6 @@ struct CalibrateOptions {
   bool resume = false, quiet = false;
   CommonOptions common;
 };
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// What identifies the calibration's tests: the program, the case text, the overrides and any
-// specimen file; the material of each test is added by the evaluator.
-std::string identity(const CalibrateOptions& o, const Case& c) {
-  std::string text = "cdem " CDEM_VERSION "\n";
-  text += read_bytes(o.file);
-  for (const auto& s : o.common.overrides) text.append("\n--set ").append(s);
-  if (!c.specimen.file.empty()) text.append("\n").append(read_bytes(c.specimen.file));
-  return text;
-}
 
 void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const Evaluator& ev) {
   const std::string& dir = o.out_dir;
@@ -88,7 +72,9 @@ void run_calibration(const CalibrateOptions& o) {
   fmt::print(stderr, "calibrate: specimen of {} DEs; stages {}; G_F target {:.4g} J/m2{}\n", packing.packing.size(),
              fmt::join(c.calibration.stages, ", "), targets.fracture_energy,
              targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");
-  Evaluator ev(c, std::move(packing), o.out_dir, identity(o, c), c.calibration.max_runs, o.resume);
+  // The evaluator adds each test's kind and material to the case's identity.
+  Evaluator ev(c, std::move(packing), o.out_dir, case_identity(o.file, o.common.overrides, c), c.calibration.max_runs,
+               o.resume);
   CalibrationOutcome outcome;
   std::string failure;
   bool bad_input = false;

@@ -24,22 +24,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A checkpoint or a finished test is only reused for the same program, case text, overrides, packing or
-// mesh file, and test (bitwise continuation needs all of them).
+// A checkpoint or a finished test is only reused for the same case identity and test (bitwise
+// continuation needs all of them).
 std::uint64_t case_fingerprint(const RunRequest& o, const Case& c, TestKind kind) {
-  std::string text = "cdem " CDEM_VERSION "\n";
-  text += read_bytes(o.file);
-  for (const auto& s : o.overrides) text.append("\n--set ").append(s);
-  if (!c.specimen.file.empty()) text.append("\n").append(read_bytes(c.specimen.file));
-  text += fmt::format("\ntest {}", to_string(kind));
-  return fingerprint_of(text);
+  return fingerprint_of(case_identity(o.file, o.overrides, c) + fmt::format("\ntest {}", to_string(kind)));
 }
 
 // The outputs a test rewrites at each checkpoint and at its end.
@@ -56,7 +44,7 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
   const std::uint64_t fingerprint = case_fingerprint(o, c, kind);
   ensure_directory(dir);
   if (o.resume && std::filesystem::exists(result_path)) {
-    const auto done = nlohmann::ordered_json::parse(read_bytes(result_path));
+    const auto done = nlohmann::ordered_json::parse(read_file_bytes(result_path));
     if (done.value("fingerprint", std::string()) == fmt::format("{:016x}", fingerprint)) {
       fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
       return done.at("result");
@@ -131,6 +119,21 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
 }
 
 }  // namespace
+
+std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string case_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c) {
+  std::string text = "cdem " CDEM_VERSION "\n";
+  text += read_file_bytes(case_file);
+  for (const auto& s : overrides) text.append("\n--set ").append(s);
+  if (!c.specimen.file.empty()) text.append("\n").append(read_file_bytes(c.specimen.file));
+  return text;
+}
 
 RunOutcome run_case(const RunRequest& o) {
   const Case c = load_case(o.file, o.overrides);

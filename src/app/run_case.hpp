@@ -29,4 +29,12 @@ struct RunOutcome {
 // Throws InputError for bad input, RunError when a run fails.
 RunOutcome run_case(const RunRequest& request);
 
+// What identifies a case's results: the program version, the case text, the --set overrides in
+// order and the bytes of its specimen file, if any. Checkpoints, finished tests and calibration
+// evaluations are only reused for the same identity.
+std::string case_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c);
+
+// The whole file (empty when it cannot be read: the caller has read it before).
+std::string read_file_bytes(const std::string& path);
+
 }  // namespace cdem
