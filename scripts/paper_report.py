@@ -70,7 +70,7 @@ def wall_seconds(runs):
         for root, _, files in os.walk(os.path.join(runs, study)):
             if "calibration.json" in files:
                 with open(os.path.join(root, "calibration.json")) as f:
-                    total += json.load(f)["wall_seconds"]
+                    total += json.load(f)["test_seconds"]  # kept across --resume, unlike wall_seconds
             elif "summary.json" in files and "evaluations" not in root:
                 s = summary(root)
                 total += sum(s[t]["wall_seconds"] for t in ("elastic", "compression", "tension") if t in s)
@@ -346,7 +346,7 @@ def calibrations(runs, md):
         results.append((c, j))
     md.append("")
     md.append("| concrete | E (GPa) | ν | fc (MPa) | error | paper's error | ft (MPa) | error | paper's error | G_F (J/m²) "
-              "| D0.5 (1e-3) | measured | error | paper's error | tests | wall (s) | converged |")
+              "| D0.5 (1e-3) | measured | error | paper's error | tests | tests' wall time (s) | converged |")
     md.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
               "| ---: | --- |")
     for c, j in results:
@@ -361,7 +361,7 @@ def calibrations(runs, md):
                   f"{abs(err(c['ft_num'], c['ft'])):.1f} % | {a['fracture_energy'] or float('nan'):.0f} | "
                   f"{d * 1e3 if d else float('nan'):.3f} | {c['D05']} | {e('ductility_D05')} | "
                   f"{abs(c['D05_num'] - c['D05']) / c['D05_num'] * 100:.0f} % | {len(j['evaluations'])} | "
-                  f"{j['wall_seconds']:.0f} | {'yes' if j['converged'] else 'no: ' + j.get('stopped', '')} |")
+                  f"{j['test_seconds']:.0f} | {'yes' if j['converged'] else 'no: ' + j.get('stopped', '')} |")
     md.append("\nThe paper's D0.5 errors are relative to its simulated value (Table 6's arithmetic); ours to the "
               "measured one.\n")
 

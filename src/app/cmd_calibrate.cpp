@@ -42,8 +42,11 @@ void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const 
       r.outcome.converged ? fmt::format("The stages run ({}) met their targets within tolerance.", fmt::join(r.c.calibration.stages, ", "))
                           : "NOT CONVERGED: " + r.outcome.stopped,
       dir);
-  write_file_atomically(dir + "/calibrated.yaml", case_with_material(o.file, o.common.overrides, r.outcome.material,
-                                                                     {"elastic", "compression", "tension"}, header));
+  std::vector<std::string> tests = {"elastic"};  // those whose results `achieved` holds
+  for (const auto& s : r.c.calibration.stages)
+    if (s != "elastic" && tests.size() == 1) tests.insert(tests.end(), {"compression", "tension"});
+  write_file_atomically(dir + "/calibrated.yaml",
+                        case_with_material(o.file, o.common.overrides, r.outcome.material, tests, header));
   std::string message;
   const std::string scripts = std::filesystem::path(plot_curve_script()).parent_path().string();
   if (!r.outcome.identification.empty() &&

@@ -63,10 +63,13 @@ class Calibration {
                                        ev_.base().file));
         ductility_stage();
       }
-      // The three tests at the final parameters (read back when a stage ended on them).
+      // The tests at the final parameters (read back when a stage ended on them); the strength tests
+      // only when a stage calibrated strengths.
       test("final", TestKind::elastic, strength_parameters());
-      test("final", TestKind::compression, strength_parameters());
-      test("final", TestKind::tension, strength_parameters());
+      if (has("strength") || has("ductility")) {
+        test("final", TestKind::compression, strength_parameters());
+        test("final", TestKind::tension, strength_parameters());
+      }
       out_.converged = true;
     } catch (const RunCapReached& e) {
       out_.stopped = e.what();

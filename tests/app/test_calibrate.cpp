@@ -3,6 +3,7 @@
 // and calibration.json written with the tests that ran; a bad calibration key names itself.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
@@ -24,6 +25,8 @@ targets:
   poisson_ratio: 0.2
   compressive_strength: 67e6
   tensile_strength: 4.7e6
+test:
+  strain_rate: 0.5
 calibration:
   stiffness_ratios: [0, 0.5, 1]
 output:
@@ -52,6 +55,28 @@ TEST(CalibrateCommand, AnUnreachablePoissonRatioGivesTheRangeReached) {
   const auto j = nlohmann::json::parse(read_text(dir.path() / "out/calibration.json"));
   EXPECT_FALSE(j["converged"].get<bool>());
   EXPECT_EQ(j["evaluations"].size(), 3u);  // the three identification tests
+}
+
+// The elastic stage on one and two threads: the same tests, so the same parameters, bit for bit; and
+// the calibrated case it writes loads back with them.
+TEST(CalibrateCommand, TheThreadCountDoesNotChangeTheParameters) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  const std::string args = "calibrate tiny.yaml -q --set \"calibration.stages=[elastic]\" "
+                           "--set calibration.tolerance.poisson_ratio=0.05 --set calibration.tolerance.young_modulus=0.05";
+  const CliRun one = run_cdem(dir.path(), args + " -o one --threads 1");
+  ASSERT_EQ(one.status, 0) << describe(one);
+  const CliRun two = run_cdem(dir.path(), args + " -o two --threads 2");
+  ASSERT_EQ(two.status, 0) << describe(two);
+  const auto a = nlohmann::json::parse(read_text(dir.path() / "one/calibration.json"));
+  const auto b = nlohmann::json::parse(read_text(dir.path() / "two/calibration.json"));
+  EXPECT_EQ(a["parameters"], b["parameters"]);
+  EXPECT_EQ(a["achieved"]["young_modulus"], b["achieved"]["young_modulus"]);
+  EXPECT_NE(a["parameters"]["micro_macro"]["alpha"].get<double>(), 4.4);  // identified, not the default
+  EXPECT_TRUE(fs::exists(dir.path() / "one/elastic_fit.png"));
+  const std::string yaml = read_text(dir.path() / "one/calibrated.yaml");
+  EXPECT_NE(yaml.find(fmt::format("alpha: {:.17g}", a["parameters"]["micro_macro"]["alpha"].get<double>())),
+            std::string::npos) << yaml;
 }
 
 TEST(CalibrateCommand, BadCalibrationKeysNameThemselves) {
