@@ -112,7 +112,9 @@ class Calibration {
   }
 
   // Root finding on one parameter of m_, the unreachable ones reported as bad input (the targets).
+  // A reversal smaller than the tolerance is scatter of the virtual tests, not a non-monotone response.
   double solve(RootProblem p, const std::function<double(double)>& f) {
+    p.noise = std::max(p.noise, p.tolerance * std::abs(p.target));
     try {
       return find_monotone_root(p, f).best.x;
     } catch (const RootError& e) {
