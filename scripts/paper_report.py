@@ -21,6 +21,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_elastic_fit  # noqa: E402  (scripts/plot_elastic_fit.py: the Fig. 8 plot, also cdem calibrate's)
+
 E_TARGET, NU_TARGET = 30e9, 0.20  # Table 3, C50: the targets of Tables 1, 2 and 4
 # Table 1: tets per width -> (DEs, err nu %, err E %), base-model alpha, beta, gamma.
 TABLE1 = {5: (16405, 0.23, 3.5), 6: (24426, 1.4, 5.17), 7: (48243, 0.43, 5.93)}
@@ -156,31 +159,14 @@ def figure8(runs, md, figures):
     k = np.array([float(r["material.stiffness_ratio"]) for r in rows])
     nu = np.array([float(r["poisson_ratio"]) for r in rows])
     E = np.array([float(r["young_modulus"]) for r in rows])
-    # nu(kappa) = (1 - kappa) / (alpha + kappa) (Eq. 2 solved for nu): least squares in alpha on a fine grid.
-    grid = np.linspace(2, 8, 60001)
-    alpha = grid[np.argmin([np.sum((nu - (1 - k) / (a + k)) ** 2) for a in grid])]
-    # E_num / E_input = (beta + gamma kappa) / (alpha + kappa): linear in beta and gamma.
-    A = np.column_stack([1 / (alpha + k), k / (alpha + k)])
-    beta, gamma = np.linalg.lstsq(A, E / E_TARGET, rcond=None)[0]
+    # The fit of cdem calibrate (calibration/elastic_identification.cpp): alpha from the linear form
+    # alpha nu = 1 - kappa - kappa nu, then beta + gamma kappa = E / E_input (alpha + kappa), both by least squares.
+    alpha = float(np.sum(nu * (1 - k - k * nu)) / np.sum(nu * nu))
+    gamma, beta = np.polyfit(k, E / E_TARGET * (alpha + k), 1)
     E0 = E[np.argmax(k)]
-    kk = np.linspace(0, 1, 101)
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    ax[0].plot(k, nu, "o", label="cdem")
-    ax[0].plot(kk, (1 - kk) / (alpha + kk), "-", label=f"fit, α = {alpha:.3f}")
-    ax[0].plot(kk, (1 - kk) / (4.24 + kk), "--", label="paper, α = 4.24")
-    ax[0].set_xlabel("Ks / Kn")
-    ax[0].set_ylabel("ν")
-    e_fit = (beta + gamma * kk) / (alpha + kk)
-    ax[1].plot(k, E / E0, "o", label="cdem")
-    ax[1].plot(kk, e_fit / e_fit[-1], "-", label=f"fit, β = {beta:.3f}, γ = {gamma:.3f}")
-    paper = (3.4524 + 5.04 * kk) / (4.24 + kk)
-    ax[1].plot(kk, paper / paper[-1], "--", label="paper, β = 3.4524, γ = 5.04")
-    ax[1].set_xlabel("Ks / Kn")
-    ax[1].set_ylabel("E / E0 (E0: Ks = Kn)")
-    for a in ax:
-        a.grid(True, alpha=0.3)
-        a.legend()
-    name = save(fig, figures, "fig08_elastic_identification.png")
+    name = "fig08_elastic_identification.png"
+    plot_elastic_fit.plot(k, E / E_TARGET, nu, (alpha, beta, gamma, "fit"), os.path.join(figures, name),
+                          reference=(4.24, 3.4524, 5.04, "paper"))
     md.append("## Figure 8: identification of α, β, γ (base model, Kn = E Sint / D, Ks = κ Kn)\n")
     md.append(f"![Figure 8](paper-reproduction/{name})\n")
     md.append("| κ = Ks/Kn | E (GPa) | E / E0 | ν |")

@@ -8,7 +8,7 @@
 #
 # Every study is a `cdem sweep` or `cdem run` into DIR (default out/paper), run with --resume: a
 # second call keeps what finished and only redoes what is missing (--fresh: start again). About
-# 25 minutes on 2 cores (README "Reproducing the paper"). The parameters are NOT tuned here: the
+# 65 minutes on 2 cores, half of it the three calibrations (README "Reproducing the paper"). The parameters are NOT tuned here: the
 # point is to show what the paper's set gives on this packing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

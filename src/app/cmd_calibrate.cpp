@@ -43,8 +43,8 @@ void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const 
                           : "NOT CONVERGED: " + r.outcome.stopped,
       dir);
   std::vector<std::string> tests = {"elastic"};  // those whose results `achieved` holds
-  for (const auto& s : r.c.calibration.stages)
-    if (s != "elastic" && tests.size() == 1) tests.insert(tests.end(), {"compression", "tension"});
+  if (r.outcome.compression) tests.push_back("compression");
+  if (r.outcome.tension) tests.push_back("tension");
   write_file_atomically(dir + "/calibrated.yaml",
                         case_with_material(o.file, o.common.overrides, r.outcome.material, tests, header));
   std::string message;
@@ -75,8 +75,8 @@ void run_calibration(const CalibrateOptions& o) {
   fmt::print(stderr, "calibrate: specimen of {} DEs; stages {}; G_F target {:.4g} J/m2{}\n", packing.packing.size(),
              fmt::join(c.calibration.stages, ", "), targets.fracture_energy,
              targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");
-  // The evaluator adds each test's kind and material to the case's identity.
-  Evaluator ev(c, std::move(packing), o.out_dir, case_identity(o.file, o.common.overrides, c), c.calibration.max_runs,
+  // The evaluator adds each test's kind and material to the identity of the case's tests.
+  Evaluator ev(c, std::move(packing), o.out_dir, test_identity(o.file, o.common.overrides, c), c.calibration.max_runs,
                o.resume);
   CalibrationOutcome outcome;
   std::string failure;

@@ -92,13 +92,14 @@ void run_sweep(const SweepOptions& o) {
       (void)load_case(o.base.file, overrides);
     } catch (const InputError& e) {
       std::string what = e.what();
-      if (what.rfind("--set ", 0) == 0) what.replace(0, 6, "--vary ");
+      for (const SweepAxis& a : axes)  // a message about a varied key names the --vary, not a --set
+        if (what.rfind("--set " + a.key + ":", 0) == 0) what.replace(0, 6, "--vary ");
       throw InputError(what);
     }
   }
   ensure_directory(o.base.out_dir);
   std::vector<SweepRecord> records;
-  bool failed = false;
+  bool failed = false, bad_input = false;
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const std::string name = sweep_run_name(i, axes, grid[i]);
@@ -118,8 +119,9 @@ void run_sweep(const SweepOptions& o) {
       fmt::print(stderr, "sweep: run {}/{} done in {:.1f} s: {}\n", i + 1, grid.size(),
                  std::chrono::duration<double>(Clock::now() - start).count(), line);
       records.insert(records.end(), rows.begin(), rows.end());
-    } catch (const RunError& e) {
+    } catch (const std::exception& e) {  // RunError, or an InputError only the specimen shows (an unreachable Z)
       failed = true;
+      bad_input = bad_input || dynamic_cast<const InputError*>(&e) != nullptr;
       fmt::print(stderr, "sweep: run {}/{} failed: {}\n", i + 1, grid.size(), e.what());
       SweepRecord r;
       r.run = name;
@@ -133,6 +135,7 @@ void run_sweep(const SweepOptions& o) {
   plot_overlays(o.base.out_dir, axes, records);
   fmt::print("sweep: {} runs in {:.1f} s -> {}/sweep.csv, sweep.md, <test>_curves.png\n", grid.size(),
              std::chrono::duration<double>(Clock::now() - t0).count(), o.base.out_dir);
+  if (bad_input) throw InputError("some runs of the sweep had bad input (sweep.csv says which and why)");
   if (failed) throw RunError("some runs of the sweep failed (sweep.csv says which and why)");
 }
 

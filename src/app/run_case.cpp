@@ -13,6 +13,7 @@
 #include "io/case.hpp"
 #include "io/packing_csv.hpp"
 #include "io/plot.hpp"
+#include "io/yaml_schema.hpp"
 #include "lab/checkpoint.hpp"
 #include "lab/specimen.hpp"
 #include "lab/test_outputs.hpp"
@@ -120,17 +121,23 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
 
 }  // namespace
 
-std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string case_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c) {
   std::string text = "cdem " CDEM_VERSION "\n";
   text += read_file_bytes(case_file);
   for (const auto& s : overrides) text.append("\n--set ").append(s);
+  if (!c.specimen.file.empty()) text.append("\n").append(read_file_bytes(c.specimen.file));
+  return text;
+}
+
+std::string test_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c) {
+  const yaml::Document doc(case_file, "case", overrides);
+  YAML::Node tree = YAML::Clone(doc.tree());
+  tree.remove("targets");
+  tree.remove("calibration");
+  YAML::Emitter out;
+  out << tree;
+  std::string text = "cdem " CDEM_VERSION "\n";
+  text += out.c_str();
   if (!c.specimen.file.empty()) text.append("\n").append(read_file_bytes(c.specimen.file));
   return text;
 }

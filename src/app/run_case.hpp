@@ -34,7 +34,10 @@ RunOutcome run_case(const RunRequest& request);
 // evaluations are only reused for the same identity.
 std::string case_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c);
 
-// The whole file (empty when it cannot be read: the caller has read it before).
-std::string read_file_bytes(const std::string& path);
+// The same without the sections that change no test's result (targets, calibration): the
+// identity of a calibration's tests, so that raising calibration.max_runs or loosening a
+// tolerance keeps them for --resume. Built from the parsed case with its overrides applied.
+std::string test_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c);
+
 
 }  // namespace cdem

@@ -47,8 +47,9 @@ double find_lambda(const std::vector<double>& sorted_ratio, const std::vector<do
 }
 
 // The skin's own interaction coefficients: a DE of the skin gets the ratio D/(Ra+Rb) of its Z-th
-// nearest candidate (Z the target coordination, rounded up), so that it has at least Z links;
-// the interior DEs keep lambda. Missing half of its neighbourhood beyond the surface, a skin DE
+// nearest candidate (Z the target coordination, rounded up); the interior DEs keep lambda. A pair is
+// linked within the smaller of its DEs' coefficients, so only skin pairs gain links (7 for 5 on the
+// reference's first band: a skin DE's farther neighbours are mostly interior). Missing half of its neighbourhood beyond the surface, a skin DE
 // otherwise has about 5 links where the interior has 12 (docs/physics-notes.md "The skin").
 std::vector<double> skin_lambda(const std::vector<SpherePair>& candidates, const std::vector<double>& ratio,
                                 const std::vector<bool>& skin, double lambda, double target) {
@@ -196,11 +197,11 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
   const double counted = over_all ? static_cast<double>(n) : static_cast<double>(out.interior_particles);
   if (counted == 0)
     throw InputError(fmt::format("specimen.coordination_over = interior: no DE of the packing lies deeper than {:.3g} m "
-                                 "(2 rmax) from the surface; use coordination_over: all for so thin a specimen",
-                                 interior_reach));
+                                 "({:g} rmax) from the surface; use coordination_over: all for so thin a specimen",
+                                 interior_reach, options.interior_depth));
   if (weight_sum.back() / counted < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
-                                 "reaches Z = {:.2f} over the {} DEs); lower it or use a denser packing",
+                                 "reaches Z = {:.2f} counted over {} DEs); lower it or use a denser packing",
                                  options.coordination, max_lambda, weight_sum.back() / counted, to_string(options.coordination_over)));
   // lambda >= 1 (MODEL.md 1.2): overlapping pairs are always linked, so that no contact starts prestressed.
   out.lambda = std::max(1.0, find_lambda(sorted_ratio, weight_sum, counted, options.coordination));

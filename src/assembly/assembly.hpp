@@ -24,7 +24,7 @@ struct AssemblyOptions {
   double coordination = 12;         // target mean number of links per counted DE (sets lambda)
   CoordinationCount coordination_over = CoordinationCount::interior;
   double interior_depth = 2;        // in units of the largest radius: interior DEs lie deeper than this
-  bool link_skin = false;           // give every DE of the skin (not interior) at least `coordination` links
+  bool link_skin = false;           // also link two skin DEs within both their own Z-th nearest neighbours
   double platen_thickness = 0.025;  // m: DEs whose centre lies within this of an x end
   double specimen_volume = 0;       // m^3, for the compactness; 0: the spheres' bounding box
   std::vector<double> surface_distance;  // m, from each DE's centre (input order) to the specimen's

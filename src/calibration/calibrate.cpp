@@ -73,8 +73,18 @@ class Calibration {
       out_.converged = true;
     } catch (const RunCapReached& e) {
       out_.stopped = e.what();
+      // m_ may hold a value the cap stopped before testing: end on the last tested point.
+      if (!ev_.evaluations().empty()) m_ = ev_.evaluations().back().material;
     }
     out_.material = m_;
+    // What was achieved: the tests of exactly that material (a kind not tested there stays empty).
+    out_.elastic.reset(), out_.compression.reset(), out_.tension.reset();
+    const auto final_material = material_json(m_);
+    for (const Evaluation& e : ev_.evaluations()) {
+      if (material_json(e.material) != final_material || e.stop_after_peak) continue;
+      (e.kind == TestKind::elastic ? out_.elastic : e.kind == TestKind::compression ? out_.compression : out_.tension) =
+          e.measured;
+    }
     return out_;
   }
 
@@ -89,25 +99,23 @@ class Calibration {
         result = fmt::format("E {:.4g} GPa ({}), nu {:.4f} ({})", r.young_modulus * 1e-9,
                              signed_error(r.young_modulus, t_.young_modulus), r.poisson_ratio,
                              signed_error(r.poisson_ratio, t_.poisson_ratio));
-        out_.elastic = r;
         break;
       case TestKind::tension:
         result = fmt::format("ft {:.4g} MPa ({}), G_F {:.4g} J/m2 ({})", r.peak_stress * 1e-6,
                              signed_error(r.peak_stress, t_.tensile_strength), r.fracture_energy.value_or(0),
                              signed_error(r.fracture_energy.value_or(0), t_.fracture_energy));
-        out_.tension = r;
         break;
       case TestKind::compression:
         result = fmt::format("fc {:.4g} MPa ({})", r.peak_stress * 1e-6, signed_error(r.peak_stress, t_.compressive_strength));
         if (r.ductility_D05)
           result += fmt::format(", D0.5 {:.3g}e-3{}", *r.ductility_D05 * 1e3,
                                 t_.ductility_D05 ? fmt::format(" ({})", signed_error(*r.ductility_D05, *t_.ductility_D05)) : "");
-        out_.compression = r;
         break;
     }
     if (!e.repeated)
-      log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{})", ev_.evaluations().size(), stage,
-                     to_string(kind), parameters, result, e.wall_seconds, e.reused ? ", kept from an earlier run" : ""));
+      log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{}{})", ev_.evaluations().size(), stage,
+                       to_string(kind), parameters, result, e.wall_seconds, e.reused ? ", kept from an earlier run" : "",
+                       r.quasi_static ? "" : "; NOT quasi-static: lower its strain rate"));
     return r;
   }
 
@@ -141,8 +149,10 @@ class Calibration {
     if (!(t_.poisson_ratio >= nu_low && t_.poisson_ratio <= nu_high))
       throw InputError(fmt::format("{}: targets.poisson_ratio = {:g} is out of reach: elastic tests at Ks/Kn from {:g} to "
                                    "{:g} gave nu from {:.4f} to {:.4f} on this packing",
-                                   ev_.base().file, t_.poisson_ratio, cfg_.stiffness_ratios.front(),
-                                   cfg_.stiffness_ratios.back(), nu_low, nu_high));
+                                   ev_.base().file, t_.poisson_ratio,
+                                   *std::min_element(cfg_.stiffness_ratios.begin(), cfg_.stiffness_ratios.end()),
+                                   *std::max_element(cfg_.stiffness_ratios.begin(), cfg_.stiffness_ratios.end()), nu_low,
+                                   nu_high));
     m_ = base;
     m_.micro_macro = out_.elastic_fit.coefficients;
     m_.stiffness_ratio.reset();
@@ -153,7 +163,7 @@ class Calibration {
                          m_.poisson_ratio, m_.micro_macro.alpha, m_.micro_macro.beta, m_.micro_macro.gamma);
     };
     double modulus = t_.young_modulus;
-    RootProblem p{"material.poisson_ratio", "nu", t_.poisson_ratio, 0.0, 0.999 / m_.micro_macro.alpha, t_.poisson_ratio,
+    RootProblem p{"material.poisson_ratio", "nu", t_.poisson_ratio, 0.0, 0.999 * max_poisson_ratio(m_.micro_macro), t_.poisson_ratio,
                   cfg_.tolerance_poisson_ratio, 8, true};
     m_.poisson_ratio = solve(p, [&](double nu) {
       m_.poisson_ratio = nu;
@@ -194,8 +204,9 @@ class Calibration {
                            [&](double x) {
                              m_.softening = x;
                              const Measured r = test("strength", TestKind::tension, strength_parameters());
-                             if (!r.fracture_energy)
-                               throw RunError("a tension test ended before its peak: no fracture energy (raise test.stop.max_strain)");
+                             if (r.stop_reason != "post_peak" || !r.fracture_energy)
+                               throw RunError("a tension test reached test.stop.max_strain before softening past its peak: "
+                                              "its fracture energy is incomplete (raise test.stop.max_strain)");
                              return *r.fracture_energy;
                            });
       const Measured r = test("strength", TestKind::tension, strength_parameters());

@@ -24,10 +24,11 @@ Measured measured_of(const TestResult& r) {
   m.peak_stress = r.peak_stress;
   m.peak_strain = r.peak_strain;
   m.ductility_D05 = r.ductility_D05;
-  m.fracture_energy = r.fracture_energy_dissipated;
-  m.post_peak_work = r.fracture_energy;
+  m.fracture_energy = r.fracture_energy;
+  m.post_peak_work = r.post_peak_work;
   m.steps = r.steps;
   m.quasi_static = r.quasi_static;
+  m.stop_reason = r.stop_reason;
   return m;
 }
 
@@ -66,6 +67,7 @@ nlohmann::ordered_json measured_json(const Measured& m) {
   j["post_peak_work"] = m.post_peak_work ? nlohmann::ordered_json(*m.post_peak_work) : nlohmann::ordered_json();
   j["steps"] = m.steps;
   j["quasi_static"] = m.quasi_static;
+  j["stop_reason"] = m.stop_reason;
   return j;
 }
 
@@ -98,13 +100,11 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   e.kind = kind;
   e.material = material;
   e.key = key;
+  e.stop_after_peak = stop_after_peak;
   const std::string path = dir_ + "/" + key + ".json";
   if (resume_ && std::filesystem::exists(path)) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
     try {
-      const auto j = nlohmann::json::parse(s.str());
+      const auto j = nlohmann::json::parse(read_file_bytes(path));
       const auto& m = j.at("measured");
       e.measured.young_modulus = m.at("young_modulus");
       e.measured.poisson_ratio = m.at("poisson_ratio");
@@ -115,6 +115,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
       e.measured.post_peak_work = optional_number(m, "post_peak_work");
       e.measured.steps = m.at("steps");
       e.measured.quasi_static = m.at("quasi_static");
+      e.measured.stop_reason = m.value("stop_reason", std::string());
       e.wall_seconds = j.at("wall_seconds");
       e.reused = true;
       done_.push_back(std::move(e));

@@ -26,6 +26,7 @@ struct Measured {
   std::optional<double> post_peak_work;         // tension: the curve's post-peak work on the crack opening, J/m^2
   std::uint64_t steps = 0;
   bool quasi_static = true;
+  std::string stop_reason;  // post_peak | max_strain
 };
 
 struct Evaluation {
@@ -36,6 +37,7 @@ struct Evaluation {
   double wall_seconds = 0;  // of the run that computed it (also when read back)
   bool reused = false;      // read back from an earlier run of the calibration
   bool repeated = false;    // this calibration asked for it before (returned without a new test)
+  std::optional<double> stop_after_peak;  // a compression stopped early (its peak only)
   std::string key;
 };
 

@@ -124,6 +124,9 @@ TetMesh mesh_model(double h, const std::string& source, bool user_input) {
 // (Gmsh transfinite volume): "4 tetrahedra per side" as the paper's Figure 2 shows its reference
 // mesh. Its packing scales with the cell count, where the unstructured mesh's coarse surface
 // edges make the coarse meshes relatively finer (docs/performance.md "Packing").
+// Cells of the structured grid along a side of length `length` (at least one).
+long grid_cells(double length, double h) { return std::max(1L, std::lround(length / h)); }
+
 TetMesh mesh_box_structured(const std::array<double, 3>& size, double h, const std::string& source) {
   return gmsh_call(source, false, "meshing the box's grid", [&] {
     set_mesh_options();
@@ -136,7 +139,7 @@ TetMesh mesh_box_structured(const std::array<double, 3>& size, double h, const s
       int axis = 0;  // an edge of the box runs along one axis
       for (int i = 1; i < 3; ++i)
         if (hi[i] - lo[i] > hi[axis] - lo[axis]) axis = i;
-      const long cells = std::max(1L, std::lround(size[axis] / h));
+      const long cells = grid_cells(size[axis], h);
       gmsh::model::mesh::setTransfiniteCurve(tag, static_cast<int>(cells + 1));
     }
     gmsh::vectorpair surfaces, volumes;
@@ -180,7 +183,7 @@ MeshedGeometry mesh_box(const SpecimenConfig& s) {
   g.mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
   if (s.box_mesh == "structured" && s.mesh_jitter > 0) {
     std::array<long, 3> cells{};
-    for (int k = 0; k < 3; ++k) cells[k] = std::max(1L, std::lround(s.size[k] / h));
+    for (int k = 0; k < 3; ++k) cells[k] = grid_cells(s.size[k], h);
     jitter_grid_nodes(g.mesh, s.size, cells, s.mesh_jitter, s.seed);
   }
   check_tet_mesh(g.mesh, source);

@@ -1,5 +1,8 @@
 #include "io/atomic_file.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -31,6 +34,13 @@ void ensure_directory(const std::string& path) {
   std::filesystem::create_directories(path, ec);
   if (ec || !std::filesystem::is_directory(path))
     throw RunError(fmt::format("cannot create the output directory '{}': {}", path, ec ? ec.message() : "not a directory"));
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace cdem

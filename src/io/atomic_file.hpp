@@ -12,4 +12,7 @@ void write_file_atomically(const std::string& path, std::string_view content);
 // Creates the directory (and parents) if needed; throws RunError when it cannot.
 void ensure_directory(const std::string& path);
 
+// The whole file (empty when it cannot be read: for files the caller has opened before).
+std::string read_file_bytes(const std::string& path);
+
 }  // namespace cdem

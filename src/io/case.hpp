@@ -29,8 +29,8 @@ struct SpecimenConfig {
   double platen_thickness = 0.025;              // m, DEs within this distance of each x end
   double coordination = 12;                     // target mean number of links per counted DE
   std::string coordination_over = "interior";   // interior (DEs deeper than 2 rmax from the surface) | all
-  std::string skin = "bare";                    // bare | linked: the DEs nearer the surface than 2 rmax get at
-                                                // least `coordination` links each
+  std::string skin = "bare";                    // bare | linked: two skin DEs (nearer the surface than 2 rmax) are
+                                                // also linked when within both their own Z-th nearest neighbours
   std::uint64_t seed = 1;
 };
 

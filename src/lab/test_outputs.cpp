@@ -53,9 +53,10 @@ std::string quasi_static_warning(const TestResult& r) {
   const char* key = r.kind == TestKind::elastic ? "test.strain_rate_elastic"
                     : r.kind == TestKind::tension ? "test.strain_rate_tension"
                                                   : "test.strain_rate";
-  return fmt::format("not quasi-static over the {}: largest Ek/Ee {:.3g} (limit 1e-3), largest platen reaction "
-                     "difference {:.3g} % (limit 2 %); lower {} (it was {:g} /s)",
-                     r.quasi_static_window, r.max_kinetic_ratio, 100 * r.max_reaction_difference, key, r.strain_rate);
+  return fmt::format("not quasi-static over the {}: largest Ek/Ee {:.3g} (limit {:g}), largest platen reaction "
+                     "difference {:.3g} % (limit {:g} %); lower {} (it was {:g} /s)",
+                     r.quasi_static_window, r.max_kinetic_ratio, r.quasi_static_limits.kinetic_ratio,
+                     100 * r.max_reaction_difference, 100 * r.quasi_static_limits.reaction_difference, key, r.strain_rate);
 }
 
 nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
@@ -68,9 +69,8 @@ nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
     j["ductility_D05"] = r.ductility_D05 ? nlohmann::ordered_json(*r.ductility_D05) : nlohmann::ordered_json();
   if (r.kind == TestKind::tension) {
     j["fracture_energy"] = r.fracture_energy ? nlohmann::ordered_json(*r.fracture_energy) : nlohmann::ordered_json();
-    j["fracture_energy_end_stress"] = r.fracture_energy_end_stress;
-    j["fracture_energy_dissipated"] = r.fracture_energy_dissipated ? nlohmann::ordered_json(*r.fracture_energy_dissipated)
-                                                                   : nlohmann::ordered_json();
+    j["post_peak_work"] = r.post_peak_work ? nlohmann::ordered_json(*r.post_peak_work) : nlohmann::ordered_json();
+    j["post_peak_end_stress"] = r.post_peak_end_stress;
   }
   j["steps"] = r.steps;
   j["wall_seconds"] = wall_seconds;

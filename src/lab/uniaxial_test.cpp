@@ -167,14 +167,14 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
   r.young_modulus_platen = fit_elastic(strain, lateral, stress, elastic_window_[0], elastic_window_[1]).young_modulus;
   if (kind_ == TestKind::tension && r.young_modulus_platen > 0) {  // the platen strain over the net length
     const FractureEnergy g = fracture_energy(strain, stress, r.young_modulus_platen, geometry_.net_length);
-    r.fracture_energy = g.energy;
-    r.fracture_energy_end_stress = g.end_stress;
+    r.post_peak_work = g.energy;
+    r.post_peak_end_stress = g.end_stress;
     // What the links dissipated in cracking, free of the energy a snap-back gives to the damping.
     const LawSettings settings = law_settings(sim_.material());
     double dissipated = 0;
     for (std::size_t k = 0; k < sim_.links().size(); ++k)
       dissipated += normal_dissipated_energy(sim_.links().constants(k), settings, sim_.links().history(k));
-    r.fracture_energy_dissipated = dissipated / geometry_.area;
+    r.fracture_energy = dissipated / geometry_.area;
   }
 
   // The quasi-static window: the pre-peak rows from limits.window x peak on; for the elastic test,
@@ -193,6 +193,7 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
                                                 elastic_window_[1])
                                   : fmt::format("pre-peak rows with stress >= {:g} peak", limits.window);
   r.quasi_static = r.max_kinetic_ratio <= limits.kinetic_ratio && r.max_reaction_difference <= limits.reaction_difference;
+  r.quasi_static_limits = limits;
   r.broken_tensile = sim_.failures().tensile;
   r.broken_shear = sim_.failures().shear;
   r.links = sim_.links().size();

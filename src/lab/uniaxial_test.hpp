@@ -49,13 +49,15 @@ struct TestResult {
   std::size_t fit_points = 0;
   double peak_stress = 0, peak_strain = 0;
   std::optional<double> ductility_D05;  // compression, when the curve fell to 0.5 peak
-  std::optional<double> fracture_energy;      // tension: post-peak work per area, J/m^2 (lab/measurements.hpp)
-  double fracture_energy_end_stress = 0;      // the curve's last stress / peak: the tail beyond is not counted
-  std::optional<double> fracture_energy_dissipated;  // tension: the links' cracking dissipation per area, J/m^2
+  std::optional<double> fracture_energy;  // tension: the links' cracking dissipation per area, J/m^2 (laws/energy.hpp)
+  std::optional<double> post_peak_work;   // tension: the curve's post-peak work on the crack opening per area,
+                                          // J/m^2 (lab/measurements.hpp); with a snap-back it holds the damping's share
+  double post_peak_end_stress = 0;        // the curve's last stress / peak: the tail beyond is not in post_peak_work
   std::uint64_t broken_tensile = 0, broken_shear = 0, links = 0, contacts_created = 0;
   double max_kinetic_ratio = 0, max_reaction_difference = 0;  // over the quasi-static window
   bool quasi_static = true;
   std::string quasi_static_window;  // which rows the indicators cover
+  QuasiStaticLimits quasi_static_limits;
   std::uint64_t steps = 0;
   double time_step = 0, simulated_time = 0, strain_rate = 0;
   std::size_t strain_fit_particles = 0;

@@ -41,18 +41,19 @@ inline double interaction_elastic_energy(double distance, const InteractionConst
 //   damaged, W(kappa) - Kn2 kappa^2 / 2        W(kappa) = Fmax delta_e / 2 + (Kn/zeta) [delta_max (kappa - delta_e)
 //                                              - (kappa^2 - delta_e^2) / 2], Kn2 = (Kn/zeta)(delta_max - kappa)/kappa;
 //   broken in tension                          Fmax delta_max / 2, the whole triangle;
-//   broken in shear                            W(kappa at the break): what it stored is lost with it.
+//   broken in shear                            W(kappa at the break), Kn kappa^2 / 2 below the peak:
+//                                              the normal energy it held is lost with it (not its shear energy).
 // Contacts and never-linked pairs dissipate nothing here (their friction is not counted).
 inline double normal_dissipated_energy(const InteractionConstants& c, const LawSettings& s, const InteractionHistory& h) {
   if (h.state == InteractionState::none || h.state == InteractionState::contact) return 0.0;
   const double kn = c.normal_stiffness, f_max = s.tension_cutoff * c.interaction_area;
   const double d_e = f_max / kn, d_max = (1 + s.softening) * d_e;
   if (h.state == InteractionState::broken && h.failure == FailureMode::tensile) return 0.5 * f_max * d_max;
-  const double kappa = std::min(h.max_opening, d_max);
-  if (!(kappa > d_e)) return 0.0;
-  if (!(s.softening > 0)) return 0.5 * f_max * d_e;  // no softening branch: the peak is the break
+  const double kappa = std::clamp(h.max_opening, 0.0, d_max);
+  const bool broken = h.state == InteractionState::broken;  // in shear: what it stored is lost with it
+  if (!(kappa > d_e)) return broken ? 0.5 * kn * kappa * kappa : 0.0;
   const double loading = 0.5 * f_max * d_e + kn / s.softening * (d_max * (kappa - d_e) - 0.5 * (kappa * kappa - d_e * d_e));
-  if (h.state == InteractionState::broken) return loading;
+  if (broken) return loading;
   const double secant = kn / s.softening * (d_max - kappa) / kappa;
   return loading - 0.5 * secant * kappa * kappa;
 }

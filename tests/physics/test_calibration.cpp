@@ -91,7 +91,7 @@ TEST(Calibration, TheCalibratedCaseGivesTheAchievedValuesWhenRun) {
     EXPECT_EQ(r.poisson_ratio, expected.poisson_ratio) << to_string(kind);
     EXPECT_EQ(r.peak_stress, expected.peak_stress) << to_string(kind);
     EXPECT_EQ(r.ductility_D05, expected.ductility_D05) << to_string(kind);
-    EXPECT_EQ(r.fracture_energy_dissipated, expected.fracture_energy) << to_string(kind);
+    EXPECT_EQ(r.fracture_energy, expected.fracture_energy) << to_string(kind);
   }
 }
 
