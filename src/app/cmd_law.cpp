@@ -23,10 +23,21 @@ void add_law_command(CLI::App& app) {
   cmd->callback([opt] {
     apply_threads(opt->common);
     const LawCase law = load_law_case(opt->file, opt->common.overrides);
-    const auto rows = drive_law(law);
     ensure_directory(opt->out_dir);
-    write_file_atomically(opt->out_dir + "/law.csv", law_csv(rows));
-    const LawRow& last = rows.back();
+    AtomicFileWriter csv(opt->out_dir + "/law.csv");
+    csv.append(law_csv_header());
+    LawRow last;
+    std::string buffer;  // rows go out in blocks: one write per 64 kB
+    drive_law(law, [&](const LawRow& r) {
+      buffer += law_csv_row(r);
+      if (buffer.size() > 65536) {
+        csv.append(buffer);
+        buffer.clear();
+      }
+      last = r;
+    });
+    csv.append(buffer);
+    csv.commit();
     fmt::print("law: {} steps, final state {}, Fn = {:.6g} N, |Fs| = {:.6g} N, |M| = {:.6g} N.m -> {}/law.csv\n",
                last.step, to_string(last.state), last.normal_force + 0.0, norm(last.shear_force),
                norm(last.rolling_moment), opt->out_dir);

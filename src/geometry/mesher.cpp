@@ -42,6 +42,9 @@ namespace {
 // estimated above kMaxTets is refused before meshing starts.
 constexpr double kTetsPerCube = 6;
 constexpr double kMaxTets = 2e7;
+// The packing puts about this many DEs in each tet at radius ratio 3 (measured: 10.4 on the
+// reference prism's grid, 9.4 at 7 tets per width): the DE count is estimated from the mesh.
+constexpr double kParticlesPerTet = 10;
 // The true surface is sized to depart from the CAD by this fraction of the mean edge L. Gmsh's
 // triangles run a little longer than asked: 1.2e-3 L measured on the cylinder and the holed plate
 // (tests/geometry/test_cad_surface.cpp), under 1 % of the packing's mean radius L / 8, small
@@ -63,12 +66,27 @@ const char* size_key(const SpecimenConfig& s) {
   return s.element_size ? "specimen.element_size" : "specimen.tets_per_width";
 }
 
+}  // namespace
+
+void check_particle_estimate(const SpecimenConfig& s, double tets, const std::string& what) {
+  const double particles = kParticlesPerTet * tets;
+  if (particles > s.max_particles)
+    throw InputError(fmt::format("{}: the mesh of about {:.3g} tetrahedra would pack about {:.3g} DEs ({:g} per "
+                                 "tetrahedron), above specimen.max_particles = {:.3g}: coarsen the mesh (a larger "
+                                 "specimen.element_size or a smaller specimen.tets_per_width), or raise "
+                                 "specimen.max_particles (about 1 kB of memory per DE)",
+                                 what, tets, particles, kParticlesPerTet, s.max_particles));
+}
+
+namespace {
+
 void check_tet_count(const SpecimenConfig& s, double volume, double h) {
   const double estimate = kTetsPerCube * volume / (h * h * h);
   if (estimate > kMaxTets)
     throw InputError(fmt::format("{}: an element size of {:.4g} m would make about {:.3g} tetrahedra (the limit is "
                                  "{:.3g}): give a larger specimen.element_size or a smaller specimen.tets_per_width",
                                  size_key(s), h, estimate, kMaxTets));
+  check_particle_estimate(s, estimate, size_key(s));
 }
 
 // Refuses volume elements other than linear tetrahedra (they would leave holes in the volume).
@@ -262,6 +280,7 @@ MeshedGeometry read_mesh_file(const SpecimenConfig& s, const std::string& source
     }
     return m;
   });
+  check_particle_estimate(s, static_cast<double>(g.mesh.tets.size()), source);
   check_tet_mesh(g.mesh, source);
   return g;
 }

@@ -59,6 +59,10 @@ MeshedGeometry mesh_specimen_geometry(const SpecimenConfig& specimen);
 // The element size h (m) mesh_specimen aims at for a geometry whose smallest width is `width`.
 double target_element_size(const SpecimenConfig& specimen, double width);
 
+// Refuses a mesh of `tets` tetrahedra whose packing would exceed specimen.max_particles, before the
+// packing starts (a mesh estimate: about 10 DEs per tet); `what` names the key or file in the message.
+void check_particle_estimate(const SpecimenConfig& specimen, double tets, const std::string& what);
+
 // Writes the mesh as a Gmsh MSH 4.1 binary file (nodes tagged 1..n in order, tets 1..m in order),
 // which mesh_specimen reads back to the identical TetMesh. Throws RunError if it cannot write.
 void write_msh(const TetMesh& mesh, const std::string& path);

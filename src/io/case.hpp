@@ -32,6 +32,7 @@ struct SpecimenConfig {
   std::string skin = "bare";                    // bare | linked: two skin DEs (nearer the surface than 2 rmax) are
                                                 // also linked when within both their own Z-th nearest neighbours
   std::uint64_t seed = 1;
+  double max_particles = 2e6;                   // a mesh whose packing is estimated above this is refused
 };
 
 struct TestConfig {

@@ -22,30 +22,51 @@ std::string resolve(const std::string& case_file, const std::string& file) {
   return p.lexically_normal().string();
 }
 
+// Keys that the shape does not use: refused rather than silently ignored.
+void refuse_unused_keys(yaml::Map& m, const SpecimenConfig& s) {
+  std::vector<const char*> unused;
+  if (s.shape != "box") unused.push_back("size");
+  if (s.shape != "cylinder") {
+    unused.push_back("diameter");
+    unused.push_back("height");
+  }
+  if (s.shape == "packing")  // the spheres are given: nothing is meshed or packed
+    for (const char* k : {"tets_per_width", "element_size", "radius_ratio", "target_compactness"})
+      unused.push_back(k);
+  if (s.shape != "mesh" && s.shape != "packing") unused.push_back("file");
+  for (const char* k : unused)
+    if (m.has(k)) m.fail(k, fmt::format("does not apply to shape {}: remove the key", s.shape));
+}
+
 SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   SpecimenConfig s;
+  const Range length = Range::in("(]", 0, 1e3).in_units("m");
   m.get("shape", s.shape, {"box", "cylinder", "mesh", "packing"});
-  m.get("size", s.size, Range::gt(0));
-  m.get("diameter", s.diameter, Range::gt(0));
-  m.get("height", s.height, Range::gt(0));
+  m.get("size", s.size, length);
+  m.get("diameter", s.diameter, length);
+  m.get("height", s.height, length);
   if (m.get("file", s.file)) {
     if (s.file.empty()) m.fail("file", "expected a file name, got ''");
     s.file = resolve(case_file, s.file);
   }
-  m.get("tets_per_width", s.tets_per_width, Range::ge(1));
-  m.get("element_size", s.element_size, Range::gt(0));
+  m.get("tets_per_width", s.tets_per_width, Range::in("[]", 1, 1000));
+  m.get("element_size", s.element_size, length);
   if (m.get("box_mesh", s.box_mesh, {"structured", "unstructured"}) && s.shape != "box")
     m.fail("box_mesh", fmt::format("applies to shape box only (this specimen's shape is {}): remove the key", s.shape));
   if (m.get("mesh_jitter", s.mesh_jitter, Range::in("[]", 0, 0.15)) && (s.shape != "box" || s.box_mesh != "structured"))
     m.fail("mesh_jitter", "applies to the structured box mesh only (shape: box, box_mesh: structured): remove the key");
-  m.get("radius_ratio", s.radius_ratio, Range::ge(1));
+  // rmax / rmin: the paper's 3; a wide ratio fills the voids with ever smaller DEs (the count grows
+  // as the cube of the ratio) and the time step shrinks with rmin.
+  m.get("radius_ratio", s.radius_ratio, Range::in("[]", 1, 10));
   m.get("target_compactness", s.target_compactness, Range::in("[)", 0, 1));
-  m.get("platen_thickness", s.platen_thickness, Range::ge(0));
-  m.get("coordination", s.coordination, Range::gt(0));
+  m.get("platen_thickness", s.platen_thickness, Range::in("[)", 0, 1e3).in_units("m"));
+  m.get("coordination", s.coordination, Range::in("(]", 0, 30));
   m.get("coordination_over", s.coordination_over, {"interior", "all"});
   m.get("skin", s.skin, {"bare", "linked"});
   m.get("seed", s.seed);
+  m.get("max_particles", s.max_particles, Range::ge(2));
   m.done();
+  refuse_unused_keys(m, s);
 
   if (s.shape == "mesh" || s.shape == "packing") {
     const char* what = s.shape == "mesh" ? "a Gmsh mesh or geometry file" : "a CSV file of x,y,z,r";
@@ -61,19 +82,21 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
 TestConfig read_test(yaml::Map m) {
   TestConfig t;
   m.get("type", t.types, {"compression", "tension", "elastic"});
-  m.get("strain_rate", t.strain_rate, Range::gt(0));
-  m.get("strain_rate_tension", t.strain_rate_tension, Range::gt(0));
-  m.get("strain_rate_elastic", t.strain_rate_elastic, Range::gt(0));
-  m.get("ramp_strain", t.ramp_strain, Range::ge(0));
+  // Quasi-static tests run at 1e-3 to 1 /s; above 100 /s a DE test is an impact, not a lab test.
+  const Range rate = Range::in("(]", 0, 100).in_units("/s");
+  m.get("strain_rate", t.strain_rate, rate);
+  m.get("strain_rate_tension", t.strain_rate_tension, rate);
+  m.get("strain_rate_elastic", t.strain_rate_elastic, rate);
+  m.get("ramp_strain", t.ramp_strain, Range::in("[)", 0, 1));
   m.get("initial_velocity_field", t.initial_velocity_field);
   m.get("platen_lateral", t.platen_lateral, {"free", "fixed"});
-  m.get("elastic_max_strain", t.elastic_max_strain, Range::gt(0));
+  m.get("elastic_max_strain", t.elastic_max_strain, Range::in("(]", 0, 0.01));  // elastic: far below any peak
   m.get("elastic_window", t.elastic_window, Range::in("[]", 0, 1));
   m.get("elastic_test_window", t.elastic_test_window, Range::in("[]", 0, 1));
   yaml::Map stop = m.section("stop");
   stop.get("post_peak_stress_ratio", t.post_peak_stress_ratio, Range::in("()", 0, 1));
   stop.get("post_peak_stress_ratio_tension", t.post_peak_stress_ratio_tension, Range::in("()", 0, 1));
-  stop.get("max_strain", t.max_strain, Range::gt(0));
+  stop.get("max_strain", t.max_strain, Range::in("(]", 0, 1));
   stop.done();
   for (const auto& [key, window] : {std::pair{"elastic_window", t.elastic_window},
                                      std::pair{"elastic_test_window", t.elastic_test_window}})
@@ -138,12 +161,24 @@ CalibrationConfig read_calibration(yaml::Map m, const TargetsConfig& targets) {
   return c;
 }
 
-OutputConfig read_output(yaml::Map m) {
+// Intervals against the longest test: a curve of at most kMaxRows rows and kMaxSnapshots .vtu files.
+constexpr double kMaxRows = 1e6, kMaxSnapshots = 1e4;
+
+OutputConfig read_output(yaml::Map m, const TestConfig& t) {
   OutputConfig o;
-  m.get("vtk_every_strain", o.vtk_every_strain, Range::gt(0));
-  m.get("curve_every_strain", o.curve_every_strain, Range::gt(0));
-  m.get("progress_every_seconds", o.progress_every_seconds, Range::ge(0));
-  m.get("checkpoint_every_seconds", o.checkpoint_every_seconds, Range::ge(0));
+  double longest = 0;  // the largest strain a test of the case runs to
+  for (const auto& type : t.types) longest = std::max(longest, type == "elastic" ? t.elastic_max_strain : t.max_strain);
+  const Range seconds = Range::in("[]", 0, 1e7).in_units("s");
+  if (m.get("vtk_every_strain", o.vtk_every_strain, Range::gt(0)) && longest / o.vtk_every_strain > kMaxSnapshots)
+    m.fail("vtk_every_strain", fmt::format("expected a number >= {:g} (a test to strain {:g} would write more than {:g} "
+                                           "snapshots), got {:g}", longest / kMaxSnapshots, longest, kMaxSnapshots,
+                                           o.vtk_every_strain));
+  if (m.get("curve_every_strain", o.curve_every_strain, Range::gt(0)) && longest / o.curve_every_strain > kMaxRows)
+    m.fail("curve_every_strain", fmt::format("expected a number >= {:g} (a test to strain {:g} would take more than "
+                                             "{:g} curve rows), got {:g}", longest / kMaxRows, longest, kMaxRows,
+                                             o.curve_every_strain));
+  m.get("progress_every_seconds", o.progress_every_seconds, seconds);
+  m.get("checkpoint_every_seconds", o.checkpoint_every_seconds, seconds);
   m.done();
   return o;
 }
@@ -152,7 +187,7 @@ SolverConfig read_solver(yaml::Map m) {
   SolverConfig s;
   m.get("local_damping", s.local_damping, Range::in("[)", 0, 1));
   m.get("time_step_safety", s.time_step_safety, Range::in("(]", 0, 1));
-  m.get("verlet_skin", s.verlet_skin, Range::gt(0));
+  m.get("verlet_skin", s.verlet_skin, Range::in("(]", 0, 1).in_units("mean radii"));
   m.get("rotational_inertia_scale", s.rotational_inertia_scale, Range::in("[]", 1, 1000));
   m.done();
   return s;
@@ -171,6 +206,10 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   yaml::Map output = root.section("output");
   yaml::Map solver = root.section("solver");
   root.done();  // a misspelt section first: its keys would otherwise be silently ignored
+  if (doc.tree().size() == 0)  // an empty file is a mistake more often than a wish for every default
+    doc.fail(YAML::Mark::null_mark(), "",
+             "the case is empty: give at least one section (specimen, material, test, ...); "
+             "examples/c50_reference.yaml is a complete case");
 
   Case c;
   c.file = path;
@@ -179,7 +218,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   c.test = read_test(test);
   c.targets = read_targets(targets);
   c.calibration = read_calibration(calibration, c.targets);
-  c.output = read_output(output);
+  c.output = read_output(output, c.test);
   c.solver = read_solver(solver);
   return c;
 }

@@ -1,6 +1,8 @@
 // load_law_case: the law file of DESIGN.md "Law file"; repeat blocks are expanded here.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,16 @@ using yaml::Range;
 
 // An expanded path longer than this is surely a mistake (nested repeats), and would exhaust memory.
 constexpr std::size_t max_segments = 1'000'000;
+// law.csv takes a row per increment, about 200 bytes: 1e7 increments are 2 GB of CSV.
+constexpr std::uint64_t max_increments = 10'000'000;
+// A segment moves b by at most this many times the pair's contact distance, and turns a sphere by at
+// most this many radians: far beyond any law study, and far below an overflow.
+constexpr double max_travel = 1e4, max_turn = 100;
+
+struct Expansion {
+  std::vector<LawSegment> segments;
+  std::uint64_t increments = 0;
+};
 
 void read_pair(yaml::Map m, LawCase& law) {
   m.get("radius_a", law.radius_a, Range::gt(0));
@@ -31,20 +43,27 @@ void read_pair(yaml::Map m, LawCase& law) {
 }
 
 // Appends the segments of `list` (a sequence at key path `path`) to `out`, repeats expanded in order.
-void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, std::vector<LawSegment>& out) {
+void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, const LawCase& law,
+            Expansion& out) {
   if (list.size() == 0) doc.fail(yaml::mark_of(list), path, "expected a non-empty list of segments, got an empty list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node item = list[i];
     yaml::Map seg(doc, item, fmt::format("{}[{}]", path, i), yaml::mark_of(list));
     if (!seg.has("repeat") && !seg.has("path")) {
       LawSegment s;
-      seg.get("translate_b", s.translate_b);
-      seg.get("rotate_a", s.rotate_a);
-      seg.get("rotate_b", s.rotate_b);
-      const bool has_steps = seg.get("steps", s.steps, Range::ge(1));
+      const double reach = max_travel * (law.radius_a + law.radius_b);
+      seg.get("translate_b", s.translate_b, Range::in("[]", -reach, reach).in_units("m (1e4 contact distances)"));
+      const Range turn = Range::in("[]", -max_turn, max_turn).in_units("rad");
+      seg.get("rotate_a", s.rotate_a, turn);
+      seg.get("rotate_b", s.rotate_b, turn);
+      const bool has_steps = seg.get("steps", s.steps, Range::in("[]", 1, static_cast<double>(max_increments)));
       seg.done();  // a misspelt key before the "missing" it causes
       if (!has_steps) seg.fail("steps", "missing: expected an integer >= 1");
-      out.push_back(s);
+      if (out.increments + static_cast<std::uint64_t>(s.steps) > max_increments)
+        seg.fail("steps", fmt::format("the path would take more than {} increments (law.csv has a row each)",
+                                      max_increments));
+      out.increments += static_cast<std::uint64_t>(s.steps);
+      out.segments.push_back(s);
       continue;
     }
     for (const char* motion : {"translate_b", "rotate_a", "rotate_b", "steps"})
@@ -58,11 +77,16 @@ void expand(const yaml::Document& doc, const YAML::Node& list, const std::string
     seg.done();
     if (!has_repeat) seg.fail("repeat", "missing: a block with a path needs repeat: K");
     if (!body_list.IsDefined()) seg.fail("path", "missing: expected the list of segments to repeat");
-    std::vector<LawSegment> body;
-    expand(doc, body_list, seg.path_of("path"), body);
-    if (body.size() * static_cast<std::size_t>(times) > max_segments - out.size())
+    Expansion body;
+    expand(doc, body_list, seg.path_of("path"), law, body);
+    const auto k = static_cast<std::uint64_t>(times);
+    if (body.segments.size() * k > max_segments - out.segments.size())
       seg.fail("repeat", fmt::format("the path expands to more than {} segments", max_segments));
-    for (int k = 0; k < times; ++k) out.insert(out.end(), body.begin(), body.end());
+    if (body.increments * k > max_increments - out.increments)
+      seg.fail("repeat", fmt::format("the path would take more than {} increments (law.csv has a row each)",
+                                     max_increments));
+    out.increments += body.increments * k;
+    for (std::uint64_t n = 0; n < k; ++n) out.segments.insert(out.segments.end(), body.segments.begin(), body.segments.end());
   }
 }
 
@@ -81,7 +105,9 @@ LawCase load_law_case(const std::string& path, const std::vector<std::string>& o
   read_pair(pair, law);
   law.material = read_material(material);
   if (!segments.IsDefined()) root.fail("path", "missing: expected a non-empty list of segments");
-  expand(doc, segments, "path", law.path);
+  Expansion e;
+  expand(doc, segments, "path", law, e);
+  law.path = std::move(e.segments);
   return law;
 }
 

@@ -12,8 +12,8 @@ Material read_material(yaml::Map m) {
 
   yaml::Map mtl = m.section("mtl");
   mtl.get("enabled", mat.mtl.enabled);
-  mtl.get("beta_r", mat.mtl.beta_r, Range::ge(0));
-  mtl.get("eta", mat.mtl.eta, Range::ge(0));
+  mtl.get("beta_r", mat.mtl.beta_r, Range::in("[]", 0, 1e4));
+  mtl.get("eta", mat.mtl.eta, Range::in("[]", 0, 1e4));
   std::string frame;
   if (mtl.get("frame", frame, {"carried", "paper_literal"}))
     mat.mtl.frame = frame == "carried" ? RollingFrame::carried : RollingFrame::paper_literal;
@@ -22,17 +22,20 @@ Material read_material(yaml::Map m) {
   // The coefficients belong to the packing and differ with and without the MTL (Eq. 4, Table 4).
   mat.micro_macro = paper_micro_macro(mat.mtl.enabled);
   yaml::Map mm = m.section("micro_macro");
-  mm.get("alpha", mat.micro_macro.alpha, Range::gt(0));
-  mm.get("beta", mat.micro_macro.beta, Range::gt(0));
-  mm.get("gamma", mat.micro_macro.gamma, Range::gt(0));
+  const Range coefficient = Range::in("(]", 0, 1e3);
+  mm.get("alpha", mat.micro_macro.alpha, coefficient);
+  mm.get("beta", mat.micro_macro.beta, coefficient);
+  mm.get("gamma", mat.micro_macro.gamma, coefficient);
   mm.done();
 
-  m.get("young_modulus", mat.young_modulus, Range::gt(0));
+  // Physical ranges, wide enough for any cementitious or rock material, narrow enough to catch a
+  // value given in another unit (30 for 30 GPa) or an overflow (1e308).
+  m.get("young_modulus", mat.young_modulus, Range::in("[]", 1e6, 1e13).in_units("Pa (30 GPa is 30e9)"));
   const bool nu_given = m.get("poisson_ratio", mat.poisson_ratio);
-  m.get("density", mat.density, Range::gt(0));
-  m.get("tension_cutoff", mat.tension_cutoff, Range::gt(0));
-  m.get("cohesion", mat.cohesion, Range::ge(0));
-  m.get("softening", mat.softening, Range::ge(0));
+  m.get("density", mat.density, Range::in("[]", 100, 1e5).in_units("kg/m^3"));
+  m.get("tension_cutoff", mat.tension_cutoff, Range::in("(]", 0, 1e10).in_units("Pa (4 MPa is 4e6)"));
+  m.get("cohesion", mat.cohesion, Range::in("[]", 0, 1e11).in_units("Pa (40 MPa is 40e6)"));
+  m.get("softening", mat.softening, Range::in("[]", 0, 1e4));  // zeta: the paper's 2 to 30
   m.get("friction_angle_cohesive", mat.friction_angle_cohesive, Range::in("[)", 0, 90));
   m.get("friction_angle_contact", mat.friction_angle_contact, Range::in("[)", 0, 90));
   m.get("stiffness_ratio", mat.stiffness_ratio, Range::in("[]", 0, 1));

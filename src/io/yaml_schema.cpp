@@ -73,10 +73,13 @@ bool Range::contains(double v) const {
 
 std::string Range::describe() const {
   const bool no_lo = std::isinf(lo), no_hi = std::isinf(hi);
+  std::string text;
   if (no_lo && no_hi) return "";
-  if (no_hi) return fmt::format("{} {:g}", lo_closed ? ">=" : ">", lo);
-  if (no_lo) return fmt::format("{} {:g}", hi_closed ? "<=" : "<", hi);
-  return fmt::format("in {}{:g}, {:g}{}", lo_closed ? '[' : '(', lo, hi, hi_closed ? ']' : ')');
+  if (no_hi) text = fmt::format("{} {:g}", lo_closed ? ">=" : ">", lo);
+  else if (no_lo) text = fmt::format("{} {:g}", hi_closed ? "<=" : "<", hi);
+  else text = fmt::format("in {}{:g}, {:g}{}", lo_closed ? '[' : '(', lo, hi, hi_closed ? ']' : ')');
+  if (unit != nullptr) text.append(" ").append(unit);
+  return text;
 }
 
 // ---- Suggestions ----------------------------------------------------------------------------
@@ -214,6 +217,21 @@ void Document::fail(const YAML::Mark& at, const std::string& key_path, std::stri
   }
   throw InputError(key_path.empty() ? fmt::format("{}: {}", where, what)
                                     : fmt::format("{}: {}: {}", where, key_path, what));
+}
+
+std::string Document::origin(const std::string& key_path) const {
+  if (const Override* o = override_for(key_path)) return o->label;
+  YAML::Node cur = root_;
+  for (std::size_t start = 0; start <= key_path.size();) {
+    const auto dot = std::min(key_path.find('.', start), key_path.size());
+    if (!cur.IsMap()) return file_;
+    const YAML::Node next = lookup(cur, key_path.substr(start, dot - start));
+    if (!next.IsDefined()) return file_;
+    cur.reset(next);
+    start = dot + 1;
+  }
+  const YAML::Mark at = cur.Mark();
+  return at.line >= 0 ? fmt::format("{}:{}", file_, at.line + 1) : file_;
 }
 
 // ---- Map ------------------------------------------------------------------------------------
@@ -374,9 +392,9 @@ bool Map::get(const char* key, std::vector<double>& out, const Range& range) {
   return get_numbers(key, out, range);
 }
 
-bool Map::get(const char* key, Vec3& out) {
+bool Map::get(const char* key, Vec3& out, const Range& range) {
   std::array<double, 3> a{};
-  if (!get(key, a)) return false;
+  if (!get(key, a, range)) return false;
   out = {a[0], a[1], a[2]};
   return true;
 }

@@ -24,6 +24,7 @@ struct Range {
   static constexpr double inf = std::numeric_limits<double>::infinity();
   double lo = -inf, hi = inf;
   bool lo_closed = false, hi_closed = false;
+  const char* unit = nullptr;  // said after the interval: the unit, and how to convert to it
 
   static Range any() { return {}; }
   static Range gt(double x) { return {x, inf, false, false}; }
@@ -31,8 +32,14 @@ struct Range {
   // brackets: "[]", "[)", "(]" or "()", as in the interval's usual notation.
   static Range in(std::string_view brackets, double lo, double hi);
 
+  Range in_units(const char* u) const {
+    Range r = *this;
+    r.unit = u;
+    return r;
+  }
+
   bool contains(double v) const;
-  std::string describe() const;  // "> 0", ">= 1", "in [0, 90)", "" for any()
+  std::string describe() const;  // "> 0", ">= 1", "in [0, 90)", "in [1e+06, 1e+13] Pa", "" for any()
 };
 
 // Edit distance (Levenshtein, with a swap of two neighbours counting as one edit).
@@ -57,6 +64,10 @@ class Document {
   // Throws InputError "<where>: <key_path>: <what>"; where is "--set a.b.c" when key_path lies in
   // what an override wrote, else "file:line" from `at` (or the file alone when `at` has no line).
   [[noreturn]] void fail(const YAML::Mark& at, const std::string& key_path, std::string_view what) const;
+
+  // Where the value at `key_path` (a.b.c) came from: "--set a.b.c", "file:line", or the file alone
+  // when the key is absent (its default was used). For messages of later stages.
+  std::string origin(const std::string& key_path) const;
 
  private:
   struct Override {
@@ -97,7 +108,7 @@ class Map {
   bool get(const char* key, std::array<double, 3>& out, const Range& range = Range::any());
   bool get(const char* key, std::array<double, 2>& out, const Range& range = Range::any());
   bool get(const char* key, std::vector<double>& out, const Range& range = Range::any());  // a non-empty list
-  bool get(const char* key, Vec3& out);
+  bool get(const char* key, Vec3& out, const Range& range = Range::any());
   // A string; when `choices` is not empty it must be one of them.
   bool get(const char* key, std::string& out, std::initializer_list<std::string_view> choices = {});
   // One word or a non-empty list of distinct words, each one of `choices`.

@@ -1,6 +1,7 @@
 // `cdem law`: drives ONE interaction along a prescribed relative motion (DESIGN.md "Law file"),
 // kinematically (no inertia), through the same law functions the solver calls.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,15 @@ struct LawRow {
   double damage = 0;            // 1 - Kn2/Kn for a link, 1 once broken, 0 for a contact
 };
 
-// Row 0 is the pair at rest; then one row per increment of the path.
-std::vector<LawRow> drive_law(const LawCase& law);
+// Row 0 is the pair at rest; then one row per increment of the path, each handed to `sink` as it
+// is made (a path of millions of increments is streamed, never held). Throws RunError naming the
+// step and segment when a force or moment is not finite.
+void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sink);
+std::vector<LawRow> drive_law(const LawCase& law);  // the rows held: for short paths
 
-// The `law.csv` text, header as DESIGN.md.
+// The `law.csv` text (header as DESIGN.md), and its rows one at a time.
+std::string law_csv_header();
+std::string law_csv_row(const LawRow& row);
 std::string law_csv(const std::vector<LawRow>& rows);
 
 }  // namespace cdem

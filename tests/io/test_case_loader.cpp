@@ -20,9 +20,17 @@ std::string case_error(const TempDir& dir, const std::string& text, const std::v
   return input_error([&] { load_case(file, sets); });
 }
 
-TEST(CaseLoader, EmptyFileGivesTheDefaults) {
+TEST(CaseLoader, AnEmptyFileIsRefused) {
   TempDir dir;
-  const std::string file = dir.write("case.yaml", "# nothing\n");
+  for (const char* text : {"", "# nothing\n", "{}\n"})
+    EXPECT_CONTAINS(case_error(dir, text), "case.yaml: the case is empty: give at least one section") << text;
+  // An empty file with a --set is a case: the override is its content.
+  EXPECT_NO_THROW(load_case(dir.write("e.yaml", ""), {"material.softening=3"}));
+}
+
+TEST(CaseLoader, EmptySectionGivesTheDefaults) {
+  TempDir dir;
+  const std::string file = dir.write("case.yaml", "# the defaults\nspecimen: {}\n");
   const Case c = load_case(file);
   const Case d;
   EXPECT_EQ(c.file, file);
@@ -54,7 +62,6 @@ TEST(CaseLoader, ReadsEveryValue) {
   const std::string file = dir.write("case.yaml", R"(
 specimen:
   shape: cylinder
-  size: [0.5, 0.25, 0.2]
   diameter: 0.11
   height: 0.22
   tets_per_width: 6
@@ -91,7 +98,6 @@ solver: {local_damping: 0.1, time_step_safety: 0.5, verlet_skin: 0.2}
 )");
   const Case c = load_case(file);
   EXPECT_EQ(c.specimen.shape, "cylinder");
-  EXPECT_EQ(c.specimen.size, (std::array<double, 3>{0.5, 0.25, 0.2}));
   EXPECT_DOUBLE_EQ(c.specimen.diameter, 0.11);
   EXPECT_DOUBLE_EQ(c.specimen.height, 0.22);
   EXPECT_DOUBLE_EQ(c.specimen.tets_per_width, 6);
@@ -180,37 +186,37 @@ TEST(CaseLoader, EveryRangeIsChecked) {
     const char* message;
   };
   const std::vector<Check> checks = {
-      {"material: {young_modulus: 0}", "material.young_modulus: expected a number > 0, got 0"},
-      {"material: {density: -1}", "material.density: expected a number > 0, got -1"},
-      {"material: {tension_cutoff: 0}", "material.tension_cutoff: expected a number > 0, got 0"},
-      {"material: {cohesion: -1}", "material.cohesion: expected a number >= 0, got -1"},
-      {"material: {softening: -2}", "material.softening: expected a number >= 0, got -2"},
+      {"material: {young_modulus: 0}", "material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got 0"},
+      {"material: {density: -1}", "material.density: expected a number in [100, 100000] kg/m^3, got -1"},
+      {"material: {tension_cutoff: 0}", "material.tension_cutoff: expected a number in (0, 1e+10] Pa (4 MPa is 4e6), got 0"},
+      {"material: {cohesion: -1}", "material.cohesion: expected a number in [0, 1e+11] Pa (40 MPa is 40e6), got -1"},
+      {"material: {softening: -2}", "material.softening: expected a number in [0, 10000], got -2"},
       {"material: {friction_angle_cohesive: 90}",
        "material.friction_angle_cohesive: expected a number in [0, 90), got 90"},
       {"material: {friction_angle_contact: -1}",
        "material.friction_angle_contact: expected a number in [0, 90), got -1"},
-      {"material: {mtl: {beta_r: -1}}", "material.mtl.beta_r: expected a number >= 0, got -1"},
-      {"material: {mtl: {eta: -1}}", "material.mtl.eta: expected a number >= 0, got -1"},
+      {"material: {mtl: {beta_r: -1}}", "material.mtl.beta_r: expected a number in [0, 10000], got -1"},
+      {"material: {mtl: {eta: -1}}", "material.mtl.eta: expected a number in [0, 10000], got -1"},
       {"material: {mtl: {enabled: maybe}}", "material.mtl.enabled: expected true or false, got 'maybe'"},
       {"material: {mtl: {frame: paper}}", "material.mtl.frame: expected one of carried|paper_literal, got 'paper'"},
-      {"material: {micro_macro: {alpha: 0}}", "material.micro_macro.alpha: expected a number > 0, got 0"},
-      {"material: {micro_macro: {beta: -3}}", "material.micro_macro.beta: expected a number > 0, got -3"},
-      {"material: {micro_macro: {gamma: 0}}", "material.micro_macro.gamma: expected a number > 0, got 0"},
-      {"specimen: {radius_ratio: 0.5}", "specimen.radius_ratio: expected a number >= 1, got 0.5"},
+      {"material: {micro_macro: {alpha: 0}}", "material.micro_macro.alpha: expected a number in (0, 1000], got 0"},
+      {"material: {micro_macro: {beta: -3}}", "material.micro_macro.beta: expected a number in (0, 1000], got -3"},
+      {"material: {micro_macro: {gamma: 0}}", "material.micro_macro.gamma: expected a number in (0, 1000], got 0"},
+      {"specimen: {radius_ratio: 0.5}", "specimen.radius_ratio: expected a number in [1, 10], got 0.5"},
       {"specimen: {target_compactness: 1}", "specimen.target_compactness: expected a number in [0, 1), got 1"},
       {"specimen: {box_mesh: grid}", "specimen.box_mesh: expected one of structured|unstructured, got 'grid'"},
       {"specimen: {shape: cylinder, box_mesh: structured}",
        "specimen.box_mesh: applies to shape box only (this specimen's shape is cylinder): remove the key"},
-      {"specimen: {platen_thickness: -0.1}", "specimen.platen_thickness: expected a number >= 0, got -0.1"},
-      {"specimen: {coordination: 0}", "specimen.coordination: expected a number > 0, got 0"},
-      {"specimen: {tets_per_width: 0.5}", "specimen.tets_per_width: expected a number >= 1, got 0.5"},
-      {"specimen: {element_size: 0}", "specimen.element_size: expected a number > 0, got 0"},
-      {"specimen: {diameter: 0}", "specimen.diameter: expected a number > 0, got 0"},
+      {"specimen: {platen_thickness: -0.1}", "specimen.platen_thickness: expected a number in [0, 1000) m, got -0.1"},
+      {"specimen: {coordination: 0}", "specimen.coordination: expected a number in (0, 30], got 0"},
+      {"specimen: {tets_per_width: 0.5}", "specimen.tets_per_width: expected a number in [1, 1000], got 0.5"},
+      {"specimen: {element_size: 0}", "specimen.element_size: expected a number in (0, 1000] m, got 0"},
+      {"specimen: {shape: cylinder, diameter: 0}", "specimen.diameter: expected a number in (0, 1000] m, got 0"},
       {"specimen: {seed: -1}", "specimen.seed: expected a non-negative integer, got '-1'"},
       {"specimen: {shape: sphere}", "specimen.shape: expected one of box|cylinder|mesh|packing, got 'sphere'"},
       {"specimen: {shape: mesh}", "specimen.file: missing: shape mesh needs a Gmsh mesh or geometry file"},
       {"specimen: {shape: packing}", "specimen.file: missing: shape packing needs a CSV file of x,y,z,r"},
-      {"test: {strain_rate: 0}", "test.strain_rate: expected a number > 0, got 0"},
+      {"test: {strain_rate: 0}", "test.strain_rate: expected a number in (0, 100] /s, got 0"},
       {"test: {type: shear}", "test.type: expected one of compression|tension|elastic, got 'shear'"},
       {"test: {type: [compression, shear]}", "test.type[1]: expected one of compression|tension|elastic, got 'shear'"},
       {"test: {type: [tension, tension]}", "test.type[1]: 'tension' is listed twice"},
@@ -219,13 +225,32 @@ TEST(CaseLoader, EveryRangeIsChecked) {
        "test.stop.post_peak_stress_ratio: expected a number in (0, 1), got 1"},
       {"test: {stop: {post_peak_stress_ratio: 0}}",
        "test.stop.post_peak_stress_ratio: expected a number in (0, 1), got 0"},
-      {"test: {stop: {max_strain: 0}}", "test.stop.max_strain: expected a number > 0, got 0"},
+      {"test: {stop: {max_strain: 0}}", "test.stop.max_strain: expected a number in (0, 1], got 0"},
       {"solver: {local_damping: 1}", "solver.local_damping: expected a number in [0, 1), got 1"},
       {"solver: {time_step_safety: 0}", "solver.time_step_safety: expected a number in (0, 1], got 0"},
       {"solver: {time_step_safety: 1.5}", "solver.time_step_safety: expected a number in (0, 1], got 1.5"},
-      {"solver: {verlet_skin: 0}", "solver.verlet_skin: expected a number > 0, got 0"},
+      {"solver: {verlet_skin: 0}", "solver.verlet_skin: expected a number in (0, 1] mean radii, got 0"},
       {"output: {vtk_every_strain: -1}", "output.vtk_every_strain: expected a number > 0, got -1"},
       {"targets: {compressive_strength: 0}", "targets.compressive_strength: expected a number > 0, got 0"},
+      // Overflows and values in another unit, accepted before and misreported later.
+      {"material: {young_modulus: 30}", "material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got 30"},
+      {"material: {young_modulus: 1e308}", "material.young_modulus: expected a number in [1e+06, 1e+13]"},
+      {"material: {density: 1e308}", "material.density: expected a number in [100, 100000] kg/m^3, got 1e308"},
+      {"material: {softening: 1e308}", "material.softening: expected a number in [0, 10000], got 1e308"},
+      {"test: {strain_rate: 1e308}", "test.strain_rate: expected a number in (0, 100] /s, got 1e308"},
+      {"test: {elastic_max_strain: 1e308}", "test.elastic_max_strain: expected a number in (0, 0.01], got 1e308"},
+      {"solver: {verlet_skin: 1e308}", "solver.verlet_skin: expected a number in (0, 1] mean radii, got 1e308"},
+      {"specimen: {radius_ratio: 1e308}", "specimen.radius_ratio: expected a number in [1, 10], got 1e308"},
+      {"output: {curve_every_strain: 1e-30}",
+       "output.curve_every_strain: expected a number >= 1e-08 (a test to strain 0.01 would take more than 1e+06 curve "
+       "rows), got 1e-30"},
+      {"output: {vtk_every_strain: 1e-30}",
+       "output.vtk_every_strain: expected a number >= 1e-06 (a test to strain 0.01 would write more than 10000 "
+       "snapshots), got 1e-30"},
+      // Keys the shape does not use.
+      {"specimen: {shape: cylinder, size: [1, 1, 1]}", "specimen.size: does not apply to shape cylinder: remove the key"},
+      {"specimen: {diameter: 0.1}", "specimen.diameter: does not apply to shape box: remove the key"},
+      {"specimen: {max_particles: 1}", "specimen.max_particles: expected a number >= 2, got 1"},
   };
   TempDir dir;
   for (const auto& check : checks) {
@@ -237,23 +262,23 @@ TEST(CaseLoader, EveryRangeIsChecked) {
 TEST(CaseLoader, WrongTypesNameTheExpectedType) {
   TempDir dir;
   EXPECT_CONTAINS(case_error(dir, "material:\n  density: 2400\n  young_modulus: abc\n"),
-                  "case.yaml:3: material.young_modulus: expected a number > 0, got 'abc'");
+                  "case.yaml:3: material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got 'abc'");
   EXPECT_CONTAINS(case_error(dir, "specimen:\n  size: {x: 1}\n"),
-                  "case.yaml:2: specimen.size: expected a list of 3 numbers > 0, got a map");
+                  "case.yaml:2: specimen.size: expected a list of 3 numbers in (0, 1000] m, got a map");
   EXPECT_CONTAINS(case_error(dir, "specimen:\n  size: [1, 2]\n"),
-                  "specimen.size: expected a list of 3 numbers > 0, got a list of 2");
+                  "specimen.size: expected a list of 3 numbers in (0, 1000] m, got a list of 2");
   EXPECT_CONTAINS(case_error(dir, "specimen:\n  size: [1, -2, 3]\n"),
-                  "case.yaml:2: specimen.size[1]: expected a number > 0, got -2");
+                  "case.yaml:2: specimen.size[1]: expected a number in (0, 1000] m, got -2");
   EXPECT_CONTAINS(case_error(dir, "specimen:\n  size: [1, [2], 3]\n"),
-                  "specimen.size[1]: expected a number > 0, got a list");
+                  "specimen.size[1]: expected a number in (0, 1000] m, got a list");
   EXPECT_CONTAINS(case_error(dir, "material:\n  young_modulus: [1]\n"),
-                  "material.young_modulus: expected a number > 0, got a list");
+                  "material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got a list");
   EXPECT_CONTAINS(case_error(dir, "material:\n  young_modulus:\n  density: 3\n"),
-                  "case.yaml:2: material.young_modulus: expected a number > 0, got nothing");
-  EXPECT_CONTAINS(case_error(dir, "material:\n  density: 1\n  density: 2\n"),
+                  "case.yaml:2: material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got nothing");
+  EXPECT_CONTAINS(case_error(dir, "material:\n  density: 2400\n  density: 2500\n"),
                   "case.yaml:3: material.density: given twice");
   EXPECT_CONTAINS(case_error(dir, "material:\n  young_modulus: .nan\n"),
-                  "material.young_modulus: expected a number > 0, got '.nan'");
+                  "material.young_modulus: expected a number in [1e+06, 1e+13] Pa (30 GPa is 30e9), got '.nan'");
   EXPECT_CONTAINS(case_error(dir, "specimen: [1, 2]\n"), "case.yaml:1: specimen: expected a map, got a list");
   EXPECT_CONTAINS(case_error(dir, "\nmaterial: 3\n"), "case.yaml:2: material: expected a map, got '3'");
   EXPECT_CONTAINS(case_error(dir, "- a\n- b\n"), "case.yaml:1: expected a map of sections, got a list");
@@ -324,9 +349,9 @@ TEST(CaseLoader, BadOverridesAreReportedAsTheirSet) {
   auto error = [&](const std::string& set) { return input_error([&] { load_case(file, {set}); }); };
   EXPECT_EQ(error("specimen.radius_ratoi=3"),
             "--set specimen.radius_ratoi: specimen.radius_ratoi: unknown key (did you mean 'radius_ratio'?)");
-  EXPECT_EQ(error("material.density=-1"), "--set material.density: material.density: expected a number > 0, got -1");
+  EXPECT_EQ(error("material.density=-1"), "--set material.density: material.density: expected a number in [100, 100000] kg/m^3, got -1");
   EXPECT_EQ(error("material.density=abc"),
-            "--set material.density: material.density: expected a number > 0, got 'abc'");
+            "--set material.density: material.density: expected a number in [100, 100000] kg/m^3, got 'abc'");
   EXPECT_CONTAINS(error("foo.bar=1"), "--set foo.bar: foo: unknown key");
   EXPECT_EQ(error("material"), "--set 'material': expected key.path=value");
   EXPECT_EQ(error("material..density=3"), "--set 'material..density=3': expected key.path=value");
@@ -356,9 +381,9 @@ TEST(CaseLoader, FilePathIsRelativeToTheCaseFolder) {
   const std::string absolute = (dir.path() / "data" / "part.msh").string();
   EXPECT_EQ(load_case(up, {"specimen.file=" + absolute}).specimen.file, absolute);
 
-  // The file of a box is not needed, but still resolved.
-  EXPECT_EQ(load_case(file, {"specimen.shape=box", "specimen.file=none.csv"}).specimen.file,
-            (dir.path() / "sub" / "none.csv").string());
+  // A box has no file: the key is refused, not ignored.
+  EXPECT_CONTAINS(input_error([&] { load_case(file, {"specimen.shape=box"}); }),
+                  "case.yaml:3: specimen.file: does not apply to shape box: remove the key");
 
   const std::string lost = dir.write("sub/lost.yaml", "specimen:\n  shape: packing\n  file: lost.csv\n");
   EXPECT_CONTAINS(input_error([&] { load_case(lost); }),

@@ -111,15 +111,15 @@ TEST(LawLoader, PathErrors) {
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 1}\n  - {translate_b: [1, 0, 0]}\n"),
                   "law.yaml:3: path[1].steps: missing: expected an integer >= 1");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 0}\n"),
-                  "law.yaml:2: path[0].steps: expected an integer >= 1, got 0");
-  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 2.5}\n"), "path[0].steps: expected an integer >= 1, got '2.5'");
-  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: many}\n"), "path[0].steps: expected an integer >= 1, got 'many'");
+                  "law.yaml:2: path[0].steps: expected an integer in [1, 1e+07], got 0");
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 2.5}\n"), "path[0].steps: expected an integer in [1, 1e+07], got '2.5'");
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: many}\n"), "path[0].steps: expected an integer in [1, 1e+07], got 'many'");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {translate_b: [1, 0], steps: 1}\n"),
-                  "law.yaml:2: path[0].translate_b: expected a list of 3 numbers, got a list of 2");
+                  "law.yaml:2: path[0].translate_b: expected a list of 3 numbers in [-120, 120] m (1e4 contact distances), got a list of 2");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {rotate_a: {z: 1}, steps: 1}\n"),
-                  "path[0].rotate_a: expected a list of 3 numbers, got a map");
+                  "path[0].rotate_a: expected a list of 3 numbers in [-100, 100] rad, got a map");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {rotate_b: [0, x, 0], steps: 1}\n"),
-                  "path[0].rotate_b[1]: expected a number, got 'x'");
+                  "path[0].rotate_b[1]: expected a number in [-100, 100] rad, got 'x'");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - 3\n"), "law.yaml:2: path[0]: expected a map, got '3'");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - {translate_b: [1, 0, 0], stpes: 1}\n"),
                   "law.yaml:2: path[0].stpes: unknown key (did you mean 'steps'?)");
@@ -133,10 +133,19 @@ TEST(LawLoader, PathErrors) {
   EXPECT_CONTAINS(law_error(dir, "path:\n  - repeat: 2\n    path: []\n"),
                   "law.yaml:3: path[0].path: expected a non-empty list of segments, got an empty list");
   EXPECT_CONTAINS(law_error(dir, "path:\n  - repeat: 2\n    path:\n      - {steps: 1}\n      - {steps: -1}\n"),
-                  "law.yaml:5: path[0].path[1].steps: expected an integer >= 1, got -1");
+                  "law.yaml:5: path[0].path[1].steps: expected an integer in [1, 1e+07], got -1");
   EXPECT_CONTAINS(
       law_error(dir, "path:\n  - repeat: 100000\n    path:\n      - repeat: 100000\n        path: [{steps: 1}]\n"),
       "law.yaml:2: path[0].repeat: the path expands to more than 1000000 segments");
+  // law.csv has a row per increment: a path that would fill the disk is refused before it starts.
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 2000000000}\n"),
+                  "law.yaml:2: path[0].steps: expected an integer in [1, 1e+07], got 2000000000");
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - repeat: 1000000\n    path: [{steps: 1000}]\n"),
+                  "law.yaml:2: path[0].repeat: the path would take more than 10000000 increments");
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - {steps: 6000000}\n  - {steps: 6000000}\n"),
+                  "law.yaml:3: path[1].steps: the path would take more than 10000000 increments");
+  EXPECT_CONTAINS(law_error(dir, "path:\n  - {translate_b: [1e308, 0, 0], steps: 1}\n"),
+                  "path[0].translate_b[0]: expected a number in [-120, 120] m (1e4 contact distances), got 1e308");
 }
 
 TEST(LawLoader, PairAndMaterialErrors) {
