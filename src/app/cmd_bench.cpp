@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/input_context.hpp"
 #include "io/case.hpp"
 #include "lab/specimen.hpp"
 #include "lab/uniaxial_setup.hpp"
@@ -28,7 +29,7 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([opt] {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
-    const Assembly a = build_specimen(c).assembly;
+    const Assembly a = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); }).assembly;
     Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression));
     sim.run(static_cast<std::uint64_t>(opt->warmup));
     const auto t0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/input_context.hpp"
 #include "app/run_case.hpp"
 #include "calibration/calibrate.hpp"
 #include "calibration/evaluator.hpp"
@@ -71,7 +72,7 @@ void run_calibration(const CalibrateOptions& o) {
   const CalibrationTargets targets = calibration_targets(c);
   ensure_directory(o.out_dir);
   if (!o.resume) std::filesystem::remove_all(o.out_dir + "/evaluations");  // a new calibration: no stale tests
-  SpecimenPacking packing = pack_specimen(c);
+  SpecimenPacking packing = with_case_context(c, o.common.overrides, [&] { return pack_specimen(c); });
   fmt::print(stderr, "calibrate: specimen of {} DEs; stages {}; G_F target {:.4g} J/m2{}\n", packing.packing.size(),
              fmt::join(c.calibration.stages, ", "), targets.fracture_energy,
              targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/input_context.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/packing_csv.hpp"
@@ -28,8 +29,9 @@ void add_pack_command(CLI::App& app) {
   cmd->callback([opt] {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
-    SpecimenBuild b = build_specimen(c);
+    SpecimenBuild b = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); });
     ensure_directory(opt->out_dir);
+    remove_orphaned_temporaries(opt->out_dir);
     const Assembly& a = b.assembly;
     std::vector<double> radius = a.spheres.radius, group(a.group.begin(), a.group.end());
     std::vector<double> depth = a.surface_distance, degree(a.spheres.size(), 0.0);

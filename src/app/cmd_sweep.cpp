@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/run_case.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/plot.hpp"
@@ -119,6 +120,8 @@ void run_sweep(const SweepOptions& o) {
       fmt::print(stderr, "sweep: run {}/{} done in {:.1f} s: {}\n", i + 1, grid.size(),
                  std::chrono::duration<double>(Clock::now() - start).count(), line);
       records.insert(records.end(), rows.begin(), rows.end());
+    } catch (const Interrupted&) {
+      throw;  // the run wrote its checkpoint: the sweep stops there, --resume goes on
     } catch (const std::exception& e) {  // RunError, or an InputError only the specimen shows (an unreachable Z)
       failed = true;
       bad_input = bad_input || dynamic_cast<const InputError*>(&e) != nullptr;

@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/floating_point.hpp"
 
 int main(int argc, char** argv) {
@@ -20,11 +21,15 @@ int main(int argc, char** argv) {
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {
+    cdem::install_interrupt_handlers();
     cdem::flush_subnormals_to_zero();
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const cdem::Interrupted& e) {
+    fmt::print(stderr, "cdem: {}\n", e.what());
+    return 128 + e.signal;  // the shell's convention: 130 for SIGINT, 143 for SIGTERM
   } catch (const cdem::InputError& e) {
     fmt::print(stderr, "cdem: error: {}\n", e.what());
     return 2;

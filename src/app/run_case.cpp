@@ -3,12 +3,16 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "app/input_context.hpp"
 #include "app/run_report.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/packing_csv.hpp"
@@ -37,6 +41,34 @@ void write_curves(const std::string& dir, const UniaxialTest& test) {
   write_file_atomically(dir + "/monitor.csv", monitor_csv(test.curve()));
 }
 
+// The files a test writes into its folder, so that a new run there leaves none of an earlier one's.
+void remove_test_outputs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    const bool snapshot = n.rfind("damage_", 0) == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".vtu") == 0;
+    if (snapshot || n == "damage.pvd" || n == "curve.csv" || n == "monitor.csv" || n == "curve.png" ||
+        n == "result.json" || n == "checkpoint.bin") {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
+
+// A finished test's result.json, or nothing when it belongs to another case.
+std::optional<nlohmann::ordered_json> finished_result(const std::string& path, std::uint64_t fingerprint) {
+  nlohmann::ordered_json done;
+  try {
+    done = nlohmann::ordered_json::parse(read_file_bytes(path));
+    if (done.value("fingerprint", std::string()) != fmt::format("{:016x}", fingerprint)) return std::nullopt;
+    return done.at("result");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: unreadable result of a finished test ({}): delete it to run the test again, or "
+                                 "rerun without --resume", path, e.what()));
+  }
+}
+
 // Runs (or resumes, or reuses) one test; returns its summary object.
 nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assembly& a, TestKind kind,
                                 std::uint64_t& steps_left, bool& interrupted) {
@@ -44,16 +76,19 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
   const std::string result_path = dir + "/result.json", checkpoint_path = dir + "/checkpoint.bin";
   const std::uint64_t fingerprint = case_fingerprint(o, c, kind);
   ensure_directory(dir);
+  if (!o.resume) remove_test_outputs(dir);
   if (o.resume && std::filesystem::exists(result_path)) {
-    const auto done = nlohmann::ordered_json::parse(read_file_bytes(result_path));
-    if (done.value("fingerprint", std::string()) == fmt::format("{:016x}", fingerprint)) {
+    if (auto done = finished_result(result_path, fingerprint)) {
       fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
-      return done.at("result");
+      return *done;
     }
   }
 
   UniaxialTest test(a, c, kind);
   double wall_before = 0;
+  if (o.resume && !std::filesystem::exists(checkpoint_path))
+    fmt::print(stderr, "{}: --resume: nothing to resume (no {}): the test starts from the beginning\n", name,
+               checkpoint_path);
   if (o.resume && std::filesystem::exists(checkpoint_path)) {
     const CheckpointContents saved = read_checkpoint(checkpoint_path, test.simulation(), fingerprint);
     const auto state = nlohmann::json::parse(saved.lab_state);
@@ -96,6 +131,13 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
     const bool finished = test.advance(n, hooks);
     if (o.stop_after_steps > 0) steps_left -= std::min(steps_left, test.simulation().steps() - before);
     if (finished) break;
+    if (const int sig = interrupt_signal()) {
+      checkpoint();
+      throw Interrupted(sig, fmt::format("{}: interrupted by {} at step {}; checkpoint {} (continue with the same "
+                                         "command and --resume)",
+                                         name, sig == SIGINT ? "SIGINT" : "SIGTERM", test.simulation().steps(),
+                                         checkpoint_path));
+    }
     if (every > 0 && seconds_since(last_checkpoint) >= every) {
       checkpoint();
       last_checkpoint = Clock::now();
@@ -147,8 +189,12 @@ RunOutcome run_case(const RunRequest& o) {
   std::vector<TestKind> kinds;
   for (const auto& t : c.test.types) kinds.push_back(test_kind(t));
   ensure_directory(o.out_dir);
+  remove_orphaned_temporaries(o.out_dir);
+  // Until this run ends, the folder's summary would describe another run: it goes now.
+  std::error_code ec;
+  std::filesystem::remove(o.out_dir + "/summary.json", ec);
   const auto t0 = Clock::now();
-  const SpecimenBuild b = build_specimen(c);
+  const SpecimenBuild b = with_case_context(c, o.overrides, [&] { return build_specimen(c); });
   const Assembly& a = b.assembly;
   write_file_atomically(o.out_dir + "/packing.csv", packing_csv(a.spheres));
   if (!o.quiet)
@@ -160,6 +206,9 @@ RunOutcome run_case(const RunRequest& o) {
   outcome.targets = c.targets;
   nlohmann::ordered_json& summary = outcome.summary;
   summary["case"] = o.file;
+  if (!o.resume)  // a test this case does not run may have left its outputs here
+    for (TestKind kind : {TestKind::compression, TestKind::tension, TestKind::elastic})
+      if (std::filesystem::is_directory(o.out_dir + "/" + to_string(kind))) remove_test_outputs(o.out_dir + "/" + to_string(kind));
   std::uint64_t steps_left = o.stop_after_steps;
   for (TestKind kind : kinds) {
     auto j = run_test(o, c, a, kind, steps_left, outcome.interrupted);

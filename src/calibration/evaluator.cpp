@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "lab/checkpoint.hpp"
 #include "lab/test_outputs.hpp"
@@ -130,8 +131,11 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   if (stop_after_peak) c.test.post_peak_stress_ratio = *stop_after_peak;
   const SpecimenBuild b = assemble_specimen(packing_, material);
   UniaxialTest test(b.assembly, c, kind);
-  while (!test.advance(1u << 20, {})) {
-  }
+  while (!test.advance(1u << 20, {}))
+    if (const int sig = interrupt_signal())
+      throw Interrupted(sig, fmt::format("calibrate: interrupted during run {} ({} test): the {} finished evaluations are "
+                                         "kept in {}; continue with the same command and --resume",
+                                         done_.size() + 1, to_string(kind), done_.size(), dir_));
   e.measured = measured_of(test.result());
   write_file_atomically(dir_ + "/" + key + ".curve.csv", curve_csv(test.curve()));
   e.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

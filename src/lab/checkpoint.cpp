@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <filesystem>
 #include <fstream>
@@ -178,6 +180,33 @@ std::string read_whole_file(const std::string& path) {
   return bytes;
 }
 
+// A checkpoint that passed its checksum may still have been edited (and its checksum recomputed):
+// its particles must sit where a test of this specimen can have taken them. Within a strain of 1,
+// no DE leaves the specimen's bounding box grown by its own diagonal; every number is finite.
+void check_plausible(const std::string& path, const Particles& saved, const Particles& built) {
+  Vec3 lo = built.initial_position.empty() ? Vec3{} : built.initial_position.front(), hi = lo;
+  for (const Vec3& x : built.initial_position) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  const double reach = norm(hi - lo);
+  if (saved.velocity.size() != saved.size() || saved.angular_velocity.size() != saved.size()) return;  // restore() refuses
+  for (std::size_t i = 0; i < saved.size(); ++i) {
+    const Vec3& x = saved.position[i];
+    const bool finite = std::isfinite(norm(x)) && std::isfinite(norm(saved.velocity[i])) &&
+                        std::isfinite(norm(saved.angular_velocity[i]));
+    const bool inside = x.x >= lo.x - reach && x.x <= hi.x + reach && x.y >= lo.y - reach && x.y <= hi.y + reach &&
+                        x.z >= lo.z - reach && x.z <= hi.z + reach;
+    if (!finite || !inside)
+      throw InputError(fmt::format("{}: particle {} is at ({:.4g}, {:.4g}, {:.4g}) m with velocity ({:.4g}, {:.4g}, "
+                                   "{:.4g}) m/s, {} for this specimen (box ({:.4g}, {:.4g}, {:.4g}) to ({:.4g}, {:.4g}, "
+                                   "{:.4g}) m): the checkpoint is corrupt; {}",
+                                   path, i, x.x, x.y, x.z, saved.velocity[i].x, saved.velocity[i].y,
+                                   saved.velocity[i].z, finite ? "out of reach" : "not finite", lo.x, lo.y, lo.z, hi.x,
+                                   hi.y, hi.z, kAdvice));
+  }
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& lab_state,
@@ -221,6 +250,7 @@ CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std
                                  "written for another specimen; {}",
                                  path, s.particles.size(), s.links.size(), sim.particles().size(), sim.links().size(),
                                  kAdvice));
+  check_plausible(path, s.particles, sim.particles());
   try {
     sim.restore(s);
   } catch (const InputError& e) {

@@ -31,6 +31,10 @@ SpecimenPacking pack_specimen(const Case& c) {
   const auto t0 = Clock::now();
   if (c.specimen.shape == "packing") {
     p.packing = read_packing_csv(c.specimen.file);
+    if (static_cast<double>(p.packing.size()) > c.specimen.max_particles)
+      throw InputError(fmt::format("{}: the packing holds {} spheres, above specimen.max_particles = {:.3g}: raise the "
+                                   "limit (about 1 kB of memory per DE)",
+                                   c.specimen.file, p.packing.size(), c.specimen.max_particles));
     p.seconds.emplace_back("read_packing", seconds_since(t0));
   } else {
     MeshedPacking m = pack_meshed_specimen(c.specimen, p.seconds);

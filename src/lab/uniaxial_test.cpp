@@ -1,5 +1,7 @@
 #include "lab/uniaxial_test.hpp"
 
+#include "core/interrupt.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -35,6 +37,14 @@ namespace {
 double mean_radius(const Assembly& a) {
   const auto& r = a.spheres.radius;
   return std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
+}
+
+// The next strain at which something is due, past `strain`. Stepped by `every` (the marks then
+// fall where they always have), unless that would take more than a million additions: after a jump
+// of the strain (a resumed run, an extreme interval), it restarts from the strain itself.
+void advance_mark(double& next, double strain, double every) {
+  if (strain - next > 1e6 * every) next = strain;
+  while (next <= strain) next += every;
 }
 
 }  // namespace
@@ -116,7 +126,7 @@ void UniaxialTest::take_row(const Hooks& hooks) {
   sim_.step();
   const CurveRow row = measure();
   curve_.push_back(row);
-  while (next_row_strain_ <= row.strain_axial) next_row_strain_ += row_every_;
+  advance_mark(next_row_strain_, row.strain_axial, row_every_);
   if (row.stress_axial > peak_stress_) {
     peak_stress_ = row.stress_axial;
     peak_row_ = curve_.size() - 1;
@@ -128,13 +138,14 @@ void UniaxialTest::take_row(const Hooks& hooks) {
     stop_reason_ = "post_peak";
   if (hooks.row) hooks.row(*this, row);
   const bool vtk_due = row.strain_axial >= next_vtk_strain_;
-  while (next_vtk_strain_ <= row.strain_axial) next_vtk_strain_ += vtk_every_;
+  advance_mark(next_vtk_strain_, row.strain_axial, vtk_every_);
   if ((vtk_due || finished()) && hooks.snapshot) hooks.snapshot(*this, row.strain_axial);
 }
 
 bool UniaxialTest::advance(std::uint64_t max_steps, const Hooks& hooks) {
   if (curve_.empty() && !finished()) take_row(hooks);
   for (std::uint64_t n = 0; n < max_steps && !finished(); ++n) {
+    if (interrupt_signal() != 0) break;  // the caller checkpoints at this step's end
     sim_.set_velocity_ramp(ramp_at(sim_.time()));
     sim_.step();
     if (platen_strain() >= next_row_strain_) take_row(hooks);

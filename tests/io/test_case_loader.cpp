@@ -363,7 +363,7 @@ TEST(CaseLoader, BadOverridesAreReportedAsTheirSet) {
             "--set material.mtl: material.mtl.bet_r: unknown key (did you mean 'beta_r'?)");
   // An error in the file's own values still names the file, whatever was set elsewhere.
   EXPECT_CONTAINS(input_error([&] {
-                    load_case(dir.write("nu.yaml", "material:\n  poisson_ratio: 0.5\n"), {"material.density=3"});
+                    load_case(dir.write("nu.yaml", "material:\n  poisson_ratio: 0.5\n"), {"material.density=2400"});
                   }),
                   "nu.yaml:2: material.poisson_ratio:");
 }
