@@ -20,7 +20,7 @@ std::string in_case_context(const Case& c, const std::vector<std::string>& overr
     const std::string origin = doc.origin(m[1].str());
     return origin == m[1].str() ? message : fmt::format("{}: {}", origin, message);
   }
-  if (c.specimen.shape == "packing" && message.find("of the packing") != std::string::npos)
+  if (c.specimen.shape == "packing" && message.find("packing") != std::string::npos)
     return fmt::format("{}: {}", c.specimen.file, message);
   return fmt::format("{}: {}", c.file, message);
 }

@@ -76,7 +76,8 @@ void ensure_directory(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec || !std::filesystem::is_directory(path))
-    throw RunError(fmt::format("cannot create the output directory '{}': {}", path, ec ? ec.message() : "not a directory"));
+    throw InputError(fmt::format("cannot create the output directory '{}': {}: give -o a folder that can be created "
+                                 "(not an existing file, and writable)", path, ec ? ec.message() : "not a directory"));
 }
 
 std::string read_file_bytes(const std::string& path) {

@@ -32,7 +32,8 @@ class AtomicFileWriter {
 // running left in `dir` and its sub-folders; returns how many.
 std::size_t remove_orphaned_temporaries(const std::string& dir);
 
-// Creates the directory (and parents) if needed; throws RunError when it cannot.
+// Creates the directory (and parents) if needed; throws InputError when it cannot (a file of that
+// name, no permission: the -o given is wrong).
 void ensure_directory(const std::string& path);
 
 // The whole file (empty when it cannot be read: for files the caller has opened before).
