@@ -19,7 +19,7 @@ material:
   mtl: {enabled: true, beta_r: 5, eta: 5}
 test:
   strain_rate: 0.5             # compression, 1/s
-  strain_rate_tension: 0.04    # quasi-static for this concrete (Ek/Ee 1.3e-3 at 0.05/s)
+  strain_rate_tension: 0.05    # Ek/Ee 1.3e-3 here (flagged); at 0.04/s T and zeta did not converge in 4 rounds
   stop: {post_peak_stress_ratio: 0.3, post_peak_stress_ratio_tension: 0.1, max_strain: 0.01}
 targets:
   young_modulus: 25e9
