@@ -41,9 +41,10 @@ void add_bench_command(CLI::App& app) {
                        "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n",
                sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
                sim.failures().tensile + sim.failures().shear, t.detection, t.laws, t.gather, t.integration);
-    fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"wall_s\":{:.6g},"
-               "\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
-               a.spheres.size(), a.links.size(), opt->steps, omp_get_max_threads(), wall,
+    fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"threads_at_end\":{},"
+               "\"thread_changes\":{},\"wall_s\":{:.6g},\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
+               a.spheres.size(), a.links.size(), opt->steps, omp_get_max_threads(), sim.threads().threads(),
+               sim.threads().changes(), wall,
                static_cast<double>(a.spheres.size()) * steps / wall,
                static_cast<double>(a.links.size()) * steps / wall);
   });

@@ -87,6 +87,7 @@ struct SolverConfig {
   double verlet_skin = 0.1;        // contact-detection skin, as a fraction of the mean radius
   double rotational_inertia_scale = 1;  // the DEs' I = (2/5) m R^2 times this: a larger rotational inertia
                                         // lengthens the time step the MTL's rolling stiffness sets
+  bool adaptive_threads = true;  // fewer threads while other processes hold cores (the results are the same)
 };
 
 struct Case {

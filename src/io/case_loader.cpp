@@ -189,6 +189,7 @@ SolverConfig read_solver(yaml::Map m) {
   m.get("time_step_safety", s.time_step_safety, Range::in("(]", 0, 1));
   m.get("verlet_skin", s.verlet_skin, Range::in("(]", 0, 1).in_units("mean radii"));
   m.get("rotational_inertia_scale", s.rotational_inertia_scale, Range::in("[]", 1, 1000));
+  m.get("adaptive_threads", s.adaptive_threads);
   m.done();
   return s;
 }

@@ -40,6 +40,7 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
   o.local_damping = config.local_damping;
   o.time_step_safety = config.time_step_safety;
   o.verlet_skin = config.verlet_skin * r_mean;
+  o.adaptive_threads = config.adaptive_threads;
   return o;
 }
 

@@ -17,6 +17,6 @@ struct StepMotion {
 // Prescribed components of a velocity group are set to ramp * group velocity instead.
 // Runs on the calling thread when there are at most min_parallel_items particles.
 StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
-                              double local_damping, long min_parallel_items = 0);
+                              double local_damping, long min_parallel_items = 0, int threads = 0);  // 0: OpenMP's
 
 }  // namespace cdem

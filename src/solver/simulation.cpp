@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+
+#include <omp.h>
 #include <string>
 
 #include "core/error.hpp"
@@ -66,7 +68,8 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
       material_(material),
       settings_(law_settings(material)),
       options_(options),
-      groups_(std::move(groups)) {
+      groups_(std::move(groups)),
+      governor_(omp_get_max_threads(), options.adaptive_threads) {
   for (std::size_t k = 0; k < links_.size(); ++k)
     if (links_.state(k) == InteractionState::none) links_.state(k) = InteractionState::intact;
   for (std::uint8_t g : particles_.group)
@@ -130,7 +133,8 @@ bool Simulation::verlet_needs_rebuild() const {
   const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
   const long n = static_cast<long>(particles_.size());
   int rebuild = 0;
-#pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > options_.min_parallel_items)
+#pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > options_.min_parallel_items) \
+    num_threads(governor_.threads())
   for (long i = 0; i < n; ++i)
     rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
   return rebuild != 0;
@@ -161,7 +165,8 @@ void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::ui
   const long blocks = static_cast<long>(link_blocks(list.size()));
   const double dt = dt_previous_;
   std::uint64_t n_tensile = 0, n_shear = 0, n_created = 0;
-#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) if (m > options_.min_parallel_items)
+#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) \
+    if (m > options_.min_parallel_items) num_threads(governor_.threads())
   for (long j = 0; j < blocks; ++j) {
     LawEvents events;
     evaluate_law_block(list, static_cast<std::size_t>(j), particles_, settings_, dt, events);
@@ -178,7 +183,7 @@ void Simulation::gather() {
   const long n = static_cast<long>(particles_.size());
   const InteractionList* lists[] = {&links_, &candidates_};
   const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
-#pragma omp parallel for schedule(static) if (n > options_.min_parallel_items)
+#pragma omp parallel for schedule(static) if (n > options_.min_parallel_items) num_threads(governor_.threads())
   for (long i = 0; i < n; ++i) {
     Vec3 f, t;
     for (int l = 0; l < 2; ++l) {
@@ -201,7 +206,8 @@ void Simulation::gather() {
 }
 
 void Simulation::step() {
-  auto t0 = Clock::now();
+  const auto start = Clock::now();
+  auto t0 = start;
   if (options_.detect_contacts && verlet_needs_rebuild()) rebuild_candidates();
   times_.detection += seconds_since(t0);
 
@@ -218,12 +224,12 @@ void Simulation::step() {
 
   t0 = Clock::now();
   const StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping,
-                                                   options_.min_parallel_items);
+                                                   options_.min_parallel_items, governor_.threads());
   times_.integration += seconds_since(t0);
   if (!motion.finite)
-    throw RunError(fmt::format("the solution became NaN or infinite at step {} (t = {:.6g} s): the time step "
+    throw RunError(fmt::format("the solution became NaN or infinite at step {} (t = {:.6g} s){}: the time step "
                                "dt = {:.4g} s is unstable (critical estimate {:.4g} s); lower "
-                               "solver.time_step_safety", steps_, time_, dt_, dt_critical_));
+                               "solver.time_step_safety", steps_, time_, first_non_finite(), dt_, dt_critical_));
   if (motion.max_relative_travel > options_.max_relative_travel || motion.max_rotation > options_.max_relative_travel)
     throw RunError(fmt::format("unstable integration at step {} (t = {:.6g} s): a particle moved {:.3g} of its "
                                "radius (or turned {:.3g} rad) in one step; the time step dt = {:.4g} s is above the "
@@ -235,6 +241,23 @@ void Simulation::step() {
   ++steps_;
   if (created > 0 || ++steps_since_refresh_ >= static_cast<std::uint64_t>(options_.time_step_refresh))
     refresh_time_step();
+  governor_.step_took(seconds_since(start));
+}
+
+// Where a NaN first shows (the error path only: a serial scan): the first interaction whose force
+// is not finite, else the first particle.
+std::string Simulation::first_non_finite() const {
+  for (const InteractionList* list : {&links_, &candidates_})
+    for (std::size_t k = 0; k < list->size(); ++k)
+      if (!std::isfinite(norm(list->force_b[k])) || !std::isfinite(norm(list->torque_a[k])) ||
+          !std::isfinite(norm(list->torque_b[k])))
+        return fmt::format(" in the {} between particles {} and {}", list == &links_ ? "link" : "contact", list->a[k],
+                           list->b[k]);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (!std::isfinite(norm(particles_.position[i])) || !std::isfinite(norm(particles_.velocity[i])) ||
+        !std::isfinite(norm(particles_.angular_velocity[i])))
+      return fmt::format(" at particle {}", i);
+  return "";
 }
 
 void Simulation::measure_energy() {

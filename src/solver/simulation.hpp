@@ -4,12 +4,14 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "laws/interaction.hpp"
 #include "laws/material.hpp"
 #include "solver/interaction_list.hpp"
 #include "solver/particles.hpp"
+#include "solver/thread_governor.hpp"
 
 namespace cdem {
 
@@ -22,6 +24,7 @@ struct SolverOptions {
                                       // one step means the scheme is unstable
   int time_step_refresh = 1000;    // steps between two time-step recomputations (also on new contacts)
   long min_parallel_items = 2048;  // shorter loops run on the calling thread (same result either way)
+  bool adaptive_threads = true;    // the thread count follows the machine's load (solver/thread_governor.hpp)
 };
 
 struct PhaseTimes {  // seconds, accumulated
@@ -62,6 +65,7 @@ class Simulation {
   void restore(const SimulationSnapshot& s);
 
   void step();
+  const ThreadGovernor& threads() const { return governor_; }
   void run(std::uint64_t n_steps) {
     for (std::uint64_t i = 0; i < n_steps; ++i) step();
   }
@@ -103,6 +107,7 @@ class Simulation {
   std::vector<double> particle_damage() const;  // broken / initial links of each particle
 
  private:
+  std::string first_non_finite() const;
   bool verlet_needs_rebuild() const;
   void rebuild_candidates();
   void evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear, std::uint64_t& created);
@@ -124,6 +129,7 @@ class Simulation {
   Energy energy_;
   bool energy_requested_ = false;
   PhaseTimes times_;
+  ThreadGovernor governor_;
 };
 
 }  // namespace cdem
