@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -212,6 +213,32 @@ TEST(Checkpoint, FingerprintIsFnv1a64) {
   EXPECT_EQ(fingerprint_of(""), 0xcbf29ce484222325ull);  // the offset basis
   EXPECT_EQ(fingerprint_of("a"), 0xaf63dc4c8601ec8cull);
   EXPECT_EQ(fingerprint_of("foobar"), 0x85944171f73967e8ull);
+}
+
+// A file edited by hand and its checksum recomputed passes every format check: the particles must
+// still be where a test of this specimen can have taken them.
+TEST(Checkpoint, AParticleMovedOutOfReachIsRefusedAlthoughTheChecksumHolds) {
+  TempDir dir;
+  const std::string path = (dir.path() / "moved.bin").string();
+  Simulation sim = testing::crushed_prism();
+  sim.run(10);
+  write_checkpoint(path, sim, "{}", kFingerprint);
+  Simulation fresh = testing::crushed_prism();
+  EXPECT_NO_THROW(read_checkpoint(path, fresh, kFingerprint));
+
+  sim.particles().position[7].x += 4.0;  // 4 m: far outside a prism of a few centimetres
+  write_checkpoint(path, sim, "{}", kFingerprint);
+  Simulation other = testing::crushed_prism();
+  const SimulationSnapshot before = other.snapshot();
+  const std::string message = input_error([&] { read_checkpoint(path, other, kFingerprint); });
+  EXPECT_CONTAINS(message, path + ": particle 7 is at (");
+  EXPECT_CONTAINS(message, "out of reach for this specimen");
+  EXPECT_CONTAINS(message, "rerun without --resume");
+  EXPECT_EQ(other.snapshot().particles.position, before.particles.position);  // untouched
+
+  sim.particles().position[7].x = std::nan("");
+  write_checkpoint(path, sim, "{}", kFingerprint);
+  EXPECT_CONTAINS(input_error([&] { read_checkpoint(path, other, kFingerprint); }), "not finite for this specimen");
 }
 
 }  // namespace
