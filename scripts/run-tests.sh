@@ -2,7 +2,7 @@
 # Builds and runs the test suite.
 #   scripts/run-tests.sh              Release build in build/, warnings as errors, then ctest
 #   scripts/run-tests.sh --sanitize   the same in build-asan/ with AddressSanitizer + UBSan
-#                                     (RelWithDebInfo, micro-benchmarks off, physics suite left out)
+#                                     (RelWithDebInfo, micro-benchmarks and physics suite not built)
 # Extra arguments after -- go to ctest (e.g. -- -R Cli). Needs the packages of scripts/install-deps.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -22,8 +22,9 @@ done
 
 if [ "$sanitize" = 1 ]; then
   dir=build-asan
-  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_WERROR=ON)
-  # The physics suite (label physics) runs minutes of simulation: the Release pass covers it.
+  # The physics suite runs minutes of simulation (most of an hour under the sanitizers): the Release
+  # pass covers it, and this one does not even build it.
+  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON)
   ctest_args=(-LE physics "${ctest_args[@]}")
   # Any error aborts the process with a report (the build already has -fno-sanitize-recover=all).
   export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1}"
