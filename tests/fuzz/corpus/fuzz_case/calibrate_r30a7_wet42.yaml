@@ -1,0 +1,36 @@
+# Calibration of R30A7_wet42 (Omar & Daudeville 2026, Table 3; D0.5 from Table 6) on the reference prism
+# 0.45 x 0.20 x 0.20 m, 4 tetrahedra per width: alpha, beta, gamma and the input E, nu of Eq. 2, then
+# T and zeta (ft and the fracture energy, fib Model Code 2010 estimate), C0 (fc) and eta (D0.5).
+# It starts from the paper's Table 5 parameters.
+#   build/cdem calibrate examples/calibrate_r30a7_wet42.yaml -o out/calibrate_r30a7_wet42 --threads 2
+specimen:
+  shape: box
+  size: [0.45, 0.20, 0.20]
+  tets_per_width: 4
+material:
+  young_modulus: 25e9
+  poisson_ratio: 0.16
+  density: 2400
+  tension_cutoff: 2.1e6
+  cohesion: 4.0e6
+  softening: 4
+  friction_angle_cohesive: 30
+  friction_angle_contact: 30
+  mtl: {enabled: true, beta_r: 5, eta: 5}
+test:
+  strain_rate: 0.5             # compression, 1/s
+  strain_rate_tension: 0.04    # quasi-static for this concrete (Ek/Ee 1.3e-3 at 0.05/s)
+  stop: {post_peak_stress_ratio: 0.3, post_peak_stress_ratio_tension: 0.1, max_strain: 0.01}
+targets:
+  young_modulus: 25e9
+  poisson_ratio: 0.16
+  compressive_strength: 33.8e6
+  tensile_strength: 3.0e6
+  ductility_D05: 2.24e-3
+calibration:
+  stages: [elastic, strength, ductility]
+  tolerance: {young_modulus: 0.01, poisson_ratio: 0.01, compressive_strength: 0.01, tensile_strength: 0.01,
+              fracture_energy: 0.10, ductility_D05: 0.10}
+  max_runs: 60
+solver:
+  local_damping: 0.2
