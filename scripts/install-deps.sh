@@ -6,6 +6,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libnanoflann-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   libgmsh-dev libcgal-dev
+  clang libclang-rt-dev   # scripts/fuzz.sh: libFuzzer (libclang-rt is only recommended by clang)
   python3 python3-numpy python3-matplotlib python3-vtk9 python3-meshio
 )
 missing=()
