@@ -18,6 +18,9 @@ using yaml::Range;
 
 // An expanded path longer than this is surely a mistake (nested repeats), and would exhaust memory.
 constexpr std::size_t max_segments = 1'000'000;
+// Repeat blocks nested deeper than this are a mistake too, or a YAML alias of an enclosing path,
+// which would otherwise recurse until the stack overflows.
+constexpr int max_nesting = 32;
 
 void read_pair(yaml::Map m, LawCase& law) {
   m.get("radius_a", law.radius_a, Range::gt(0));
@@ -30,8 +33,12 @@ void read_pair(yaml::Map m, LawCase& law) {
     m.fail("gap", fmt::format("expected a number > -min(radius_a, radius_b) = {:g}, got {:g}", min_gap, law.gap));
 }
 
-// Appends the segments of `list` (a sequence at key path `path`) to `out`, repeats expanded in order.
-void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, std::vector<LawSegment>& out) {
+// Appends the segments of `list` (a sequence at key path `path`, inside `depth` repeat blocks) to
+// `out`, repeats expanded in order. `held`: the segments the enclosing blocks have expanded so far,
+// which count against max_segments too: YAML aliases can make every level repeat a long body, and
+// each level's partial path would otherwise be its own million segments.
+void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, std::vector<LawSegment>& out,
+            int depth = 0, std::size_t held = 0) {
   if (list.size() == 0) doc.fail(yaml::mark_of(list), path, "expected a non-empty list of segments, got an empty list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node item = list[i];
@@ -58,9 +65,14 @@ void expand(const yaml::Document& doc, const YAML::Node& list, const std::string
     seg.done();
     if (!has_repeat) seg.fail("repeat", "missing: a block with a path needs repeat: K");
     if (!body_list.IsDefined()) seg.fail("path", "missing: expected the list of segments to repeat");
+    if (depth + 1 > max_nesting)
+      seg.fail("path", fmt::format("repeat blocks nested more than {} deep (or an alias of an enclosing path)",
+                                   max_nesting));
     std::vector<LawSegment> body;
-    expand(doc, body_list, seg.path_of("path"), body);
-    if (body.size() * static_cast<std::size_t>(times) > max_segments - out.size())
+    expand(doc, body_list, seg.path_of("path"), body, depth + 1, held + out.size());
+    const std::size_t used = held + out.size();
+    const std::size_t room = used < max_segments ? max_segments - used : 0;
+    if (body.size() > room / static_cast<std::size_t>(times))
       seg.fail("repeat", fmt::format("the path expands to more than {} segments", max_segments));
     for (int k = 0; k < times; ++k) out.insert(out.end(), body.begin(), body.end());
   }

@@ -139,6 +139,29 @@ TEST(LawLoader, PathErrors) {
       "law.yaml:2: path[0].repeat: the path expands to more than 1000000 segments");
 }
 
+// Found while writing the fuzz harness (tests/fuzz/fuzz_law.cpp), which confirmed it: a path that
+// is an alias of an enclosing one recursed until the stack overflowed.
+TEST(LawLoader, RefusesAPathNestedInItself) {
+  TempDir dir;
+  EXPECT_CONTAINS(law_error(dir, "path: &p\n  - repeat: 2\n    path: *p\n"),
+                  "repeat blocks nested more than 32 deep (or an alias of an enclosing path)");
+}
+
+// Aliases let every level of nesting repeat a long body: the segments the enclosing levels have
+// already expanded count against the limit, so that such a path is refused before each level holds
+// its own near-million segments (seconds and gigabytes with a dozen levels).
+TEST(LawLoader, CountsTheEnclosingLevelsSegmentsAgainstTheLimit) {
+  TempDir dir;
+  const std::string text =
+      "path:\n"
+      "  - repeat: 1\n"
+      "    path: &half [{repeat: 600000, path: [{steps: 1}]}]\n"
+      "  - repeat: 1\n"
+      "    path: [{repeat: 1, path: *half}]\n";
+  EXPECT_CONTAINS(law_error(dir, text),
+                  "law.yaml:3: path[1].path[0].path[0].repeat: the path expands to more than 1000000 segments");
+}
+
 TEST(LawLoader, PairAndMaterialErrors) {
   TempDir dir;
   const std::string path = "path: [{steps: 1}]\n";
