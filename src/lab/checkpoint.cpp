@@ -134,6 +134,17 @@ class Save {
   BinaryWriter& w_;
 };
 
+// The fewest bytes an element of T takes in the file: a default T's (a vector in it is one length).
+template <class T>
+std::size_t min_archived_bytes() {
+  static const std::size_t n = [] {
+    BinaryWriter w;
+    Save{w}(T{});
+    return w.bytes().size();
+  }();
+  return n;
+}
+
 class Load {
  public:
   explicit Load(BinaryReader& r) : r_(r) {}
@@ -158,7 +169,9 @@ class Load {
     } else if constexpr (ScalarVector<T>) {
       x = r_.get_vector<typename T::value_type>();
     } else if constexpr (Vector<T>) {
-      x.resize(r_.get_count(1));
+      // Bounded by the bytes left at this element size: a corrupt length must not allocate up to
+      // sizeof(T) (848 bytes for a history block) for each byte of the file.
+      x.resize(r_.get_count(min_archived_bytes<typename T::value_type>()));
       for (auto& e : x) one(e);
     } else {
       fields(*this, x);

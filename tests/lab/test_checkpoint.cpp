@@ -2,8 +2,10 @@
 // that cannot belong to the case is refused with a message naming it and saying what to do.
 #include "lab/checkpoint.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -186,6 +188,25 @@ TEST_F(CheckpointFile, RefusesBadMagicAndAnotherFormatVersion) {
   message = refusal();
   EXPECT_CONTAINS(message, path);
   EXPECT_CONTAINS(message, "format version 99");
+}
+
+// A length must fit the bytes left at its elements' size in the file (24 bytes a Vec3, 848 a
+// history block), not at one byte each: a corrupt length in a large checkpoint would otherwise
+// allocate hundreds of times the file's size before the read ran out of bytes.
+TEST_F(CheckpointFile, RefusesALengthTheBytesLeftCannotHoldAtItsElementSize) {
+  std::string bytes = bytes_of(path);
+  // The count of particles.position: after the magic, the version, the fingerprint and the lab
+  // state "{}" with its length.
+  constexpr std::size_t at = 8 + 4 + 8 + 8 + 2;
+  const std::uint64_t count = (bytes.size() - at - 8) / 2;  // fits at 1 byte an element, not at 24
+  std::memcpy(bytes.data() + at, &count, sizeof count);
+  const std::uint64_t sum = fingerprint_of(std::string_view(bytes).substr(0, bytes.size() - 8));
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof sum);
+  overwrite(path, bytes);
+  const std::string message = refusal();
+  EXPECT_CONTAINS(message, path);
+  EXPECT_CONTAINS(message, fmt::format("a length of {} at offset", count));  // offsets count from the lab state
+  EXPECT_CONTAINS(message, "bytes left");
 }
 
 TEST_F(CheckpointFile, RefusesAMissingFile) {
