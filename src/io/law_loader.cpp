@@ -25,6 +25,9 @@ constexpr std::uint64_t max_increments = 10'000'000;
 // A segment moves b by at most this many times the pair's contact distance, and turns a sphere by at
 // most this many radians: far beyond any law study, and far below an overflow.
 constexpr double max_travel = 1e4, max_turn = 100;
+// Repeat blocks nested deeper than this are a mistake too, or a YAML alias of an enclosing path,
+// which would otherwise recurse until the stack overflows.
+constexpr int max_nesting = 32;
 
 struct Expansion {
   std::vector<LawSegment> segments;
@@ -42,9 +45,12 @@ void read_pair(yaml::Map m, LawCase& law) {
     m.fail("gap", fmt::format("expected a number > -min(radius_a, radius_b) = {:g}, got {:g}", min_gap, law.gap));
 }
 
-// Appends the segments of `list` (a sequence at key path `path`) to `out`, repeats expanded in order.
+// Appends the segments of `list` (a sequence at key path `path`, inside `depth` repeat blocks) to
+// `out`, repeats expanded in order. `held`: the segments the enclosing blocks have expanded so far,
+// which count against max_segments too: YAML aliases can make every level repeat a long body, and
+// each level's partial path would otherwise be its own million segments.
 void expand(const yaml::Document& doc, const YAML::Node& list, const std::string& path, const LawCase& law,
-            Expansion& out) {
+            Expansion& out, int depth = 0, std::size_t held = 0) {
   if (list.size() == 0) doc.fail(yaml::mark_of(list), path, "expected a non-empty list of segments, got an empty list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node item = list[i];
@@ -77,10 +83,15 @@ void expand(const yaml::Document& doc, const YAML::Node& list, const std::string
     seg.done();
     if (!has_repeat) seg.fail("repeat", "missing: a block with a path needs repeat: K");
     if (!body_list.IsDefined()) seg.fail("path", "missing: expected the list of segments to repeat");
+    if (depth + 1 > max_nesting)
+      seg.fail("path", fmt::format("repeat blocks nested more than {} deep (or an alias of an enclosing path)",
+                                   max_nesting));
     Expansion body;
-    expand(doc, body_list, seg.path_of("path"), law, body);
+    expand(doc, body_list, seg.path_of("path"), law, body, depth + 1, held + out.segments.size());
     const auto k = static_cast<std::uint64_t>(times);
-    if (body.segments.size() * k > max_segments - out.segments.size())
+    const std::size_t used = held + out.segments.size();
+    const std::size_t room = used < max_segments ? max_segments - used : 0;
+    if (body.segments.size() > room / k)
       seg.fail("repeat", fmt::format("the path expands to more than {} segments", max_segments));
     if (body.increments * k > max_increments - out.increments)
       seg.fail("repeat", fmt::format("the path would take more than {} increments (law.csv has a row each)",
