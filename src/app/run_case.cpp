@@ -76,7 +76,6 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
   const std::string result_path = dir + "/result.json", checkpoint_path = dir + "/checkpoint.bin";
   const std::uint64_t fingerprint = case_fingerprint(o, c, kind);
   ensure_directory(dir);
-  if (!o.resume) remove_test_outputs(dir);
   if (o.resume && std::filesystem::exists(result_path)) {
     if (auto done = finished_result(result_path, fingerprint)) {
       fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
@@ -206,9 +205,11 @@ RunOutcome run_case(const RunRequest& o) {
   outcome.targets = c.targets;
   nlohmann::ordered_json& summary = outcome.summary;
   summary["case"] = o.file;
-  if (!o.resume)  // a test this case does not run may have left its outputs here
-    for (TestKind kind : {TestKind::compression, TestKind::tension, TestKind::elastic})
-      if (std::filesystem::is_directory(o.out_dir + "/" + to_string(kind))) remove_test_outputs(o.out_dir + "/" + to_string(kind));
+  if (!o.resume)  // every test's folder, also of a test this case does not run
+    for (TestKind kind : {TestKind::compression, TestKind::tension, TestKind::elastic}) {
+      const std::string dir = o.out_dir + "/" + to_string(kind);
+      if (std::filesystem::is_directory(dir)) remove_test_outputs(dir);
+    }
   std::uint64_t steps_left = o.stop_after_steps;
   for (TestKind kind : kinds) {
     auto j = run_test(o, c, a, kind, steps_left, outcome.interrupted);
