@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "core/interrupt.hpp"
 #include "app/input_context.hpp"
 #include "app/run_case.hpp"
 #include "calibration/calibrate.hpp"
@@ -123,6 +124,7 @@ void add_calibrate_command(CLI::App& app) {
   add_common_options(*cmd, opt->common);
   cmd->callback([opt] {
     apply_threads(opt->common);
+    install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     run_calibration(*opt);
   });
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "core/interrupt.hpp"
 #include "app/run_case.hpp"
 #include "app/run_report.hpp"
 
@@ -28,6 +29,7 @@ void add_run_command(CLI::App& app) {
   add_common_options(*cmd, opt->common);
   cmd->callback([opt] {
     apply_threads(opt->common);
+    install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     RunRequest request = opt->request;
     request.overrides = opt->common.overrides;
     const RunOutcome outcome = run_case(request);

@@ -161,6 +161,7 @@ void add_sweep_command(CLI::App& app) {
   add_common_options(*cmd, opt->common);
   cmd->callback([opt] {
     apply_threads(opt->common);
+    install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     run_sweep(*opt);
   });
 }

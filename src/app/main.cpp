@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
   cdem::add_law_command(app);
   cdem::add_bench_command(app);
   try {
-    cdem::install_interrupt_handlers();
     cdem::flush_subnormals_to_zero();
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
