@@ -11,7 +11,9 @@ void ThreadGovernor::step_took(double seconds) {
   if (!adaptive_) return;
   epoch_seconds_ += seconds;
   ++epoch_steps_;
-  if (epoch_seconds_ >= kEpochSeconds && epoch_steps_ >= 8) end_epoch();
+  // A probe is a quarter epoch: on a busy machine the probed count is often the slow one.
+  const double length = probing_ ? 0.25 * kEpochSeconds : kEpochSeconds;
+  if (epoch_seconds_ >= length && epoch_steps_ >= 8) end_epoch();
 }
 
 void ThreadGovernor::end_epoch() {

@@ -33,8 +33,8 @@ class ThreadGovernor {
   // comes and goes, long enough to average the scheduler's noise).
   static constexpr double kEpochSeconds = 0.1;
   // A probe costs its epoch's speed when it loses: the interval between probes doubles after each
-  // lost one (up to 32 epochs, 3.2 s: a wrong count is not kept longer) and starts again at 2 after a change.
-  static constexpr int kFirstProbeInterval = 2, kLongestProbeInterval = 32;
+  // lost one (up to 64 epochs, 6.4 s: a wrong count is not kept longer) and starts again at 2 after a change.
+  static constexpr int kFirstProbeInterval = 2, kLongestProbeInterval = 64;
   double epoch_seconds_ = 0;
   std::array<double, 5> recent_{};  // steps per second of the last base epochs, newest at recent_count_ - 1
   std::size_t recent_count_ = 0;

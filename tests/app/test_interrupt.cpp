@@ -19,7 +19,7 @@ namespace {
 
 using test::TempDir;
 
-// A few hundred DEs pulled slowly enough (about 3 s) to be interrupted on the way.
+// A few hundred DEs pulled slowly enough (about 1 s in Release) to be interrupted on the way.
 const char* slow_case = R"(specimen:
   shape: box
   size: [0.12, 0.06, 0.06]
@@ -28,7 +28,7 @@ const char* slow_case = R"(specimen:
 material: {young_modulus: 30e9, poisson_ratio: 0.2, tension_cutoff: 3.65e6, cohesion: 14e6, softening: 3}
 test:
   type: tension
-  strain_rate: 0.03
+  strain_rate: 0.1
   stop: {post_peak_stress_ratio: 0.5, max_strain: 0.004}
 output: {vtk_every_strain: 2.0e-5, progress_every_seconds: 0}
 )";
