@@ -26,8 +26,8 @@ struct Workload {
 Workload make_workload(int cells) {
   const Material m;
   const Assembly a =
-      assemble(testing::fcc_packing(cells, cells, cells, 0.02, 0.005, 0.0075, 0.08, 3), m, AssemblyOptions{});
-  Workload w{testing::particles_of(a, 2400 / 0.64, false), testing::intact_links(a), law_settings(m)};
+      assemble(testing::fcc_packing(cells, cells, cells, 0.02, 0.005, 0.0075, 0.08, 3), AssemblyOptions{});
+  Workload w{testing::particles_of(a, 2400 / 0.64, false), testing::intact_links(a, m), law_settings(m)};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
@@ -53,10 +53,10 @@ void LawPhase(benchmark::State& state) {
     if (++pass % 256 == 0) reverse_motion(w);
     if constexpr (blocks) {
       for (std::size_t j = 0; j < link_blocks(w.links.size()); ++j)
-        evaluate_law_block(w.links, j, w.particles, w.settings, w.dt, events);
+        evaluate_law_block<CohesiveMtlModel>(w.links, j, w.particles, w.settings, w.dt, events);
     } else {
       for (std::size_t k = 0; k < w.links.size(); ++k)
-        evaluate_scalar_law(w.links, k, w.particles, w.settings, w.dt, events);
+        evaluate_scalar_law<CohesiveMtlModel>(w.links, k, w.particles, w.settings, w.dt, events);
     }
     benchmark::ClobberMemory();
   }

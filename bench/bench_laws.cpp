@@ -3,7 +3,7 @@
 //   build/cdem_microbench --benchmark_filter=Law
 #include <benchmark/benchmark.h>
 
-#include "laws/interaction_law.hpp"
+#include "laws/cohesive_mtl_law.hpp"
 #include "laws/stiffness.hpp"
 
 namespace {

@@ -39,7 +39,7 @@ void add_law_command(CLI::App& app) {
     csv.append(buffer);
     csv.commit();
     fmt::print("law: {} steps, final state {}, Fn = {:.6g} N, |Fs| = {:.6g} N, |M| = {:.6g} N.m -> {}/law.csv\n",
-               last.step, to_string(last.state), last.normal_force + 0.0, norm(last.shear_force),
+               last.step, last.state, last.normal_force + 0.0, norm(last.shear_force),
                norm(last.rolling_moment), opt->out_dir);
   });
 }

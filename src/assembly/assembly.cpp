@@ -8,7 +8,6 @@
 
 #include "core/error.hpp"
 #include "core/pair_search.hpp"
-#include "laws/stiffness.hpp"
 
 namespace cdem {
 namespace {
@@ -140,7 +139,7 @@ double Assembly::volume() const {
   return (box_max.x - box_min.x) * (box_max.y - box_min.y) * (box_max.z - box_min.z);
 }
 
-Assembly assemble(const SpherePacking& input, const Material& material, const AssemblyOptions& options) {
+Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
   const std::size_t n = input.size();
   if (n < 2) throw InputError(fmt::format("the packing has {} sphere(s): at least 2 are needed", n));
   for (std::size_t i = 0; i < n; ++i)
@@ -214,7 +213,7 @@ Assembly assemble(const SpherePacking& input, const Material& material, const As
     const SpherePair& p = candidates[k];
     if (ratio[k] > std::min(own[p.a], own[p.b])) continue;
     out.links.push_back({p.a, p.b});
-    out.constants.push_back(interaction_constants(packing.radius[p.a], packing.radius[p.b], p.distance, material));
+    out.link_distance.push_back(p.distance);
   }
   out.coordination = 2.0 * static_cast<double>(out.links.size()) / static_cast<double>(n);
 

@@ -1,14 +1,13 @@
 // Cohesive links from a packing (MODEL.md 1.2): lambda found by bisection so that the mean
-// coordination number reaches its target, each link with its constants (Eq. 2, 10-12), and the
-// two platen groups at the ends of the loading axis x.
+// coordination number reaches its target, each link with its stress-free distance (the model
+// turns it into the link's constants), and the two platen groups at the ends of the loading axis x.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "laws/interaction.hpp"
-#include "laws/material.hpp"
+#include "core/vec3.hpp"
 #include "packing/sphere_packing.hpp"
 
 namespace cdem {
@@ -44,7 +43,7 @@ struct Assembly {
   SpherePacking spheres;                             // renumbered along a Z-order curve (memory locality)
   std::vector<std::uint32_t> source_index;          // position of each DE in the packing given
   std::vector<std::array<std::uint32_t, 2>> links;  // a < b, sorted
-  std::vector<InteractionConstants> constants;       // one per link
+  std::vector<double> link_distance;                 // D_init of each link: its stress-free distance, m
   std::vector<std::uint8_t> group;                   // PlatenGroup of each DE
   double lambda = 1;                                 // interaction coefficient reached (>= 1)
   CoordinationCount coordination_over = CoordinationCount::interior;  // the count lambda was set on
@@ -63,7 +62,7 @@ struct Assembly {
 
 // Throws InputError when the packing is empty, has a non-positive radius, has no interior DE to
 // count, or cannot reach the coordination with lambda <= 3.
-Assembly assemble(const SpherePacking& packing, const Material& material, const AssemblyOptions& options);
+Assembly assemble(const SpherePacking& packing, const AssemblyOptions& options);
 
 const char* to_string(CoordinationCount c);  // "interior" | "all"
 

@@ -129,7 +129,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   Case c = base_;
   c.material = material;
   if (stop_after_peak) c.test.post_peak_stress_ratio = *stop_after_peak;
-  const SpecimenBuild b = assemble_specimen(packing_, material);
+  const SpecimenBuild b = assemble_specimen(packing_);
   UniaxialTest test(b.assembly, c, kind);
   while (!test.advance(1u << 20, {}))
     if (const int sig = interrupt_signal())

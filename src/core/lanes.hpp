@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/lane_count.hpp"
 #include "core/vec3.hpp"
 
 #if defined(__AVX512F__) && !defined(CDEM_PORTABLE_LANES)
@@ -27,7 +28,6 @@ namespace cdem {
 
 namespace stdx = std::experimental;
 
-inline constexpr int kLanes = 8;
 using Lanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, kLanes>>;
 using LaneMask = Lanes::mask_type;
 using Vec3Lanes = Vec3Of<Lanes>;

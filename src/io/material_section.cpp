@@ -4,11 +4,15 @@
 
 #include <fmt/format.h>
 
+#include "laws/models.hpp"
+
 namespace cdem {
 
 Material read_material(yaml::Map m) {
   using yaml::Range;
   Material mat;
+  if (m.get("model", mat.model) && !is_interaction_model(mat.model))
+    m.fail("model", fmt::format("expected one of {}, got {}", InteractionModels::names(), mat.model));
 
   yaml::Map mtl = m.section("mtl");
   mtl.get("enabled", mat.mtl.enabled);

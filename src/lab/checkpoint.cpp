@@ -18,7 +18,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 2;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 3;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 
@@ -33,10 +33,6 @@ template <class T>
 concept Vector = IsVectorOf<std::remove_const_t<T>>::value;
 template <class T>
 concept ScalarVector = Vector<T> && ArchiveScalar<typename T::value_type>;
-
-// The largest valid value of each enumeration read back: keep in step with laws/interaction.hpp.
-constexpr InteractionState last_enumerator(InteractionState) { return InteractionState::contact; }
-constexpr FailureMode last_enumerator(FailureMode) { return FailureMode::shear; }
 
 // ---- The fields of each record, listed once for both writing and reading, so the two orders
 // cannot differ. Each list is a structured binding, which stops compiling when a member is added
@@ -55,15 +51,10 @@ void fields(Ar& ar, T& p) {
   ar(position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, mass, inertia, group);
 }
 
-template <class Ar, Is<HistoryBlock> T>
-void fields(Ar& ar, T& h) {
-  auto& [shear_force, normal, rolling_angle, plastic_rolling_angle, max_opening, state, failure] = h;
-  for (auto* rows : {&shear_force, &normal, &rolling_angle, &plastic_rolling_angle})
-    for (auto& row : *rows)
-      for (auto& x : row) ar(x);
-  for (auto& x : max_opening) ar(x);
-  for (auto& x : state) ar(x);
-  for (auto& x : failure) ar(x);
+template <class Ar, Is<InteractionLayout> T>
+void fields(Ar& ar, T& l) {
+  auto& [constants, values, flags] = l;
+  ar(constants, values, flags);
 }
 
 template <class Ar, Is<Vec3Blocks> T>
@@ -74,8 +65,9 @@ void fields(Ar& ar, T& v) {
 
 template <class Ar, Is<InteractionList> T>
 void fields(Ar& ar, T& list) {
-  auto& [a, b, constant_blocks, history_blocks, force_b, torque_a, torque_b] = list;
-  ar(a, b, constant_blocks, history_blocks, force_b, torque_a, torque_b);
+  // The model's records as rows (whose flags Simulation::restore checks against the model).
+  auto& [layout, a, b, constant_blocks, history_values, history_flags, force_b, torque_a, torque_b] = list;
+  ar(layout, a, b, constant_blocks, history_values, history_flags, force_b, torque_a, torque_b);
 }
 
 template <class Ar, Is<VelocityGroup> T>
@@ -160,19 +152,13 @@ class Load {
   void one(T& x) {
     if constexpr (ArchiveScalar<T>) {
       x = r_.get<T>();
-    } else if constexpr (std::is_enum_v<T>) {
-      using U = std::underlying_type_t<T>;
-      const U v = r_.get<U>();
-      if (v > static_cast<U>(last_enumerator(T{})))
-        r_.fail(fmt::format("an unknown interaction state or failure mode ({})", v));
-      x = static_cast<T>(v);
     } else if constexpr (std::is_array_v<T>) {
       for (auto& e : x) one(e);
     } else if constexpr (ScalarVector<T>) {
       x = r_.get_vector<typename T::value_type>();
     } else if constexpr (Vector<T>) {
       // Bounded by the bytes left at this element size: a corrupt length must not allocate up to
-      // sizeof(T) (848 bytes for a history block) for each byte of the file.
+      // sizeof(T) for each byte of the file.
       x.resize(r_.get_count(min_archived_bytes<typename T::value_type>()));
       for (auto& e : x) one(e);
     } else {

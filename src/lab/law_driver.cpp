@@ -6,22 +6,10 @@
 
 #include "core/error.hpp"
 
-#include "laws/cohesive_normal.hpp"
-#include "laws/interaction_law.hpp"
-#include "laws/stiffness.hpp"
+#include "laws/models.hpp"
 
 namespace cdem {
 namespace {
-
-double interaction_damage(const InteractionHistory& h, const InteractionConstants& c, const LawSettings& s) {
-  switch (h.state) {
-    case InteractionState::intact:
-    case InteractionState::damaged:
-      return cohesive_damage(h.max_opening, c.normal_stiffness, s.tension_cutoff * c.interaction_area, s.softening);
-    case InteractionState::broken: return 1.0;
-    default: return 0.0;
-  }
-}
 
 // A force that overflowed (an extreme motion or modulus) would write nan into law.csv: stop instead.
 void check_finite(const LawRow& row, std::size_t segment) {
@@ -34,17 +22,18 @@ void check_finite(const LawRow& row, std::size_t segment) {
                                row.step, segment, row.normal_force, norm(row.shear_force), norm(row.rolling_moment)));
 }
 
-}  // namespace
-
-void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sink) {
+template <class M>
+void drive_model(const LawCase& law, const std::function<void(const LawRow&)>& sink) {
   const bool cohesive = law.link == "cohesive";
+  if (cohesive && !M::bonded)
+    throw InputError(fmt::format("{}: link = cohesive: the {} model has no cohesive links; use link: contact",
+                                 law.file, M::name));
   const double contact_distance = law.radius_a + law.radius_b;
   const double start_distance = contact_distance + law.gap;
-  const InteractionConstants c = interaction_constants(law.radius_a, law.radius_b,
-                                                       cohesive ? start_distance : contact_distance, law.material);
-  const LawSettings s = law_settings(law.material);
-  InteractionHistory h;
-  h.state = cohesive ? InteractionState::intact : InteractionState::none;
+  const typename M::Constants c = cohesive ? M::link_constants(law.radius_a, law.radius_b, start_distance, law.material)
+                                           : M::contact_constants(law.radius_a, law.radius_b, law.material);
+  const typename M::Settings s = M::settings(law.material);
+  typename M::History h = cohesive ? M::link_history() : typename M::History{};
 
   // The driver's clock: one unit per increment, so that velocity * dt is the increment itself.
   constexpr double dt = 1.0;
@@ -57,13 +46,13 @@ void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sin
   auto record = [&](const PairActions& act) {
     row.displacement_b = k.position_b - Vec3{start_distance, 0, 0};
     row.normal_force = act.normal_force;
-    row.shear_force = h.shear_force;
+    row.shear_force = act.shear_force;
     row.rolling_moment = act.rolling_moment;
-    row.state = h.state;
-    row.damage = interaction_damage(h, c, s);
+    row.state = M::state_names[M::state(h)];
+    row.damage = M::damage(c, s, h);
     return row;
   };
-  sink(record(evaluate_interaction(k, c, s, h)));
+  sink(record(M::evaluate(k, c, s, h)));
   for (std::size_t n = 0; n < law.path.size(); ++n) {
     const LawSegment& seg = law.path[n];
     const Vec3 du = seg.translate_b / seg.steps, da = seg.rotate_a / seg.steps, db = seg.rotate_b / seg.steps;
@@ -75,11 +64,19 @@ void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sin
       row.rotation_a += da;
       row.rotation_b += db;
       ++row.step;
-      const LawRow& r = record(evaluate_interaction(k, c, s, h));
+      const LawRow& r = record(M::evaluate(k, c, s, h));
       check_finite(r, n);
       sink(r);
     }
   }
+}
+
+}  // namespace
+
+void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sink) {
+  if (!InteractionModels::visit(law.material.model, [&](auto model) { drive_model<decltype(model)>(law, sink); }))
+    throw InputError(fmt::format("{}: material.model = {}: no such interaction model; expected one of {}", law.file,
+                                 law.material.model, InteractionModels::names()));
 }
 
 std::vector<LawRow> drive_law(const LawCase& law) {
@@ -95,7 +92,7 @@ std::string law_csv_row(const LawRow& r) {
   auto v3 = [](const Vec3& v) { return fmt::format("{:.12g},{:.12g},{:.12g}", v.x + 0.0, v.y + 0.0, v.z + 0.0); };
   return fmt::format("{},{},{},{},{:.12g},{},{},{},{:.12g}\n", r.step, v3(r.displacement_b), v3(r.rotation_a),
                      v3(r.rotation_b), r.normal_force + 0.0, v3(r.shear_force), v3(r.rolling_moment),
-                     to_string(r.state), r.damage + 0.0);
+                     r.state, r.damage + 0.0);
 }
 
 std::string law_csv(const std::vector<LawRow>& rows) {

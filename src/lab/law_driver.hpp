@@ -3,10 +3,11 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/case.hpp"
-#include "laws/interaction.hpp"
+#include "core/vec3.hpp"
 
 namespace cdem {
 
@@ -17,7 +18,7 @@ struct LawRow {
   double normal_force = 0;      // Fn, positive in compression, N
   Vec3 shear_force;             // Fs on b, N
   Vec3 rolling_moment;          // Mr on b, N.m
-  InteractionState state = InteractionState::none;
+  std::string_view state = "none";  // the model's name of the interaction's state
   double damage = 0;            // 1 - Kn2/Kn for a link, 1 once broken, 0 for a contact
 };
 

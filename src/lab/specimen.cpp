@@ -46,16 +46,16 @@ SpecimenPacking pack_specimen(const Case& c) {
   return p;
 }
 
-SpecimenBuild assemble_specimen(const SpecimenPacking& p, const Material& material) {
+SpecimenBuild assemble_specimen(const SpecimenPacking& p) {
   SpecimenBuild b;
   b.seconds = p.seconds;
   b.packing_stages = p.packing_stages;
   const auto t0 = Clock::now();
-  b.assembly = assemble(p.packing, material, p.options);
+  b.assembly = assemble(p.packing, p.options);
   b.seconds.emplace_back("assembly", seconds_since(t0));
   return b;
 }
 
-SpecimenBuild build_specimen(const Case& c) { return assemble_specimen(pack_specimen(c), c.material); }
+SpecimenBuild build_specimen(const Case& c) { return assemble_specimen(pack_specimen(c)); }
 
 }  // namespace cdem

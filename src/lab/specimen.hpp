@@ -30,7 +30,7 @@ struct SpecimenPacking {
 
 // Throws InputError for bad geometry or packing input.
 SpecimenPacking pack_specimen(const Case& c);
-SpecimenBuild assemble_specimen(const SpecimenPacking& packing, const Material& material);
+SpecimenBuild assemble_specimen(const SpecimenPacking& packing);
 SpecimenBuild build_specimen(const Case& c);  // pack_specimen, then assemble_specimen
 
 }  // namespace cdem

@@ -57,10 +57,12 @@ Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirect
   for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
   // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
   for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
-  InteractionList links;
-  InteractionHistory intact;
-  intact.state = InteractionState::intact;
-  for (std::size_t k = 0; k < a.links.size(); ++k) links.add(a.links[k][0], a.links[k][1], a.constants[k], intact);
+  const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
+  InteractionList links(model->layout());
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
+    const std::uint32_t i = a.links[k][0], j = a.links[k][1];
+    model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
+  }
 
   const double speed = 0.5 * strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
   const double sign = direction == LoadDirection::compression ? 1.0 : -1.0;

@@ -11,8 +11,6 @@
 
 #include "core/error.hpp"
 #include "lab/measurements.hpp"
-#include "laws/energy.hpp"
-#include "laws/stiffness.hpp"
 
 namespace cdem {
 
@@ -181,10 +179,8 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
     r.post_peak_work = g.energy;
     r.post_peak_end_stress = g.end_stress;
     // What the links dissipated in cracking, free of the energy a snap-back gives to the damping.
-    const LawSettings settings = law_settings(sim_.material());
     double dissipated = 0;
-    for (std::size_t k = 0; k < sim_.links().size(); ++k)
-      dissipated += normal_dissipated_energy(sim_.links().constants(k), settings, sim_.links().history(k));
+    for (std::size_t k = 0; k < sim_.links().size(); ++k) dissipated += sim_.model().dissipated_energy(sim_.links(), k);
     r.fracture_energy = dissipated / geometry_.area;
   }
 

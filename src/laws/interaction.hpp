@@ -1,9 +1,10 @@
-// Plain data that the interaction laws read and write: one pair's kinematics, its constants, its
-// history, and the actions it returns. The laws know nothing about the solver (DESIGN.md).
+// The data of the paper's interaction model (laws/cohesive_mtl_model.hpp): the states of an
+// interaction, its constants, the material settings and the history it keeps between steps.
 #pragma once
 #include <cstdint>
 
 #include "core/vec3.hpp"
+#include "laws/pair.hpp"
 
 namespace cdem {
 
@@ -14,8 +15,6 @@ enum class InteractionState : std::uint8_t {
   broken,   // former cohesive link: compression and friction only (MODEL.md 1.5)
   contact,  // frictional contact between a never-linked pair (MODEL.md 1.6)
 };
-
-enum class FailureMode : std::uint8_t { none, tensile, shear };
 
 const char* to_string(InteractionState s);
 
@@ -54,28 +53,5 @@ struct InteractionHistory {
   InteractionState state = InteractionState::none;
   FailureMode failure = FailureMode::none;
 };
-
-// The kinematics of a pair at time t: positions at t, mid-step velocities (t - dt/2).
-template <class T>
-struct PairKinematicsOf {
-  Vec3Of<T> position_a, position_b;
-  T radius_a = 0, radius_b = 0;
-  Vec3Of<T> velocity_a, velocity_b;
-  Vec3Of<T> angular_velocity_a, angular_velocity_b;
-  double dt = 0;
-};
-using PairKinematics = PairKinematicsOf<double>;
-
-// What an interaction does to its two spheres. The force on a is -force_b.
-template <class T>
-struct PairActionsOf {
-  Vec3Of<T> force_b;             // F = Fn n + Fs on b, N
-  Vec3Of<T> torque_a, torque_b;  // from the forces at the contact point and from the MTL, N.m
-  Vec3Of<T> rolling_moment;      // Mr, the MTL moment on b (the moment on a is -Mr), N.m
-  T normal_force = 0;            // Fn, positive in compression, N
-  bool broke_now = false;        // the link broke during this evaluation (scalar laws only: the
-                                 // eight-at-once path leaves failing links to them)
-};
-using PairActions = PairActionsOf<double>;
 
 }  // namespace cdem

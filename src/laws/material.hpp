@@ -2,6 +2,7 @@
 // The defaults are the paper's C50 set with the MTL (Table 5, beta_r = eta = 5).
 #pragma once
 #include <optional>
+#include <string>
 
 namespace cdem {
 
@@ -31,6 +32,7 @@ struct MomentTransferLaw {
 };
 
 struct Material {
+  std::string model = "cohesive_mtl";  // the interaction model (laws/models.hpp)
   double young_modulus = 30e9;  // E, Pa (macroscopic target of Eq. 2)
   double poisson_ratio = 0.2;   // nu
   double density = 2400;        // of the concrete, kg/m^3; DEs get density / compactness

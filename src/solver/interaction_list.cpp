@@ -1,27 +1,56 @@
 #include "solver/interaction_list.hpp"
 
+#include <fmt/format.h>
+
 namespace cdem {
 
 void InteractionList::clear() {
   a.clear();
   b.clear();
   constant_blocks.clear();
-  history_blocks.clear();
+  history_values.clear();
+  history_flags.clear();
   force_b.data.clear();
   torque_a.data.clear();
   torque_b.data.clear();
 }
 
-void InteractionList::add(std::uint32_t ia, std::uint32_t ib, const InteractionConstants& c,
-                          const InteractionHistory& h) {
+void InteractionList::use_layout(const InteractionLayout& l) {
+  if (l == layout) return;
+  if (size() > 0 || layout.flags > 0)
+    throw std::logic_error(fmt::format("an interaction list of records ({}, {}, {}) cannot take ({}, {}, {})",
+                                       layout.constants, layout.values, layout.flags, l.constants, l.values,
+                                       l.flags));
+  layout = l;
+}
+
+void InteractionList::add_pair(std::uint32_t ia, std::uint32_t ib) {
   a.push_back(ia);
   b.push_back(ib);
-  constant_blocks.resize(constant_block_doubles(a.size()), 0.0);  // a new block, when one begins
-  const std::size_t slot = constant_slot(a.size() - 1);
-  for (std::size_t f = 0; f < kConstantCount; ++f) constant_blocks[slot + f * kBlockLinks] = c.*kConstantFields[f];
-  history_blocks.resize(link_blocks(a.size()));
-  set_history(a.size() - 1, h);
+  const std::size_t blocks = link_blocks(a.size());  // a new block, when one begins
+  constant_blocks.resize(blocks * layout.constants * kLanes, 0.0);
+  history_values.resize(blocks * layout.values * kLanes, 0.0);
+  history_flags.resize(blocks * layout.flags * kLanes, 0);
   for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
+}
+
+void InteractionList::append(const InteractionList& from, std::size_t k) {
+  use_layout(from.layout);
+  add_pair(from.a[k], from.b[k]);
+  const std::size_t to = size() - 1;
+  const auto copy_rows = [](const auto& src, auto& dst, std::size_t rows, std::size_t k_from, std::size_t k_to) {
+    for (std::size_t r = 0; r < rows; ++r)
+      dst[(k_to / kLanes * rows + r) * kLanes + k_to % kLanes] = src[(k_from / kLanes * rows + r) * kLanes + k_from % kLanes];
+  };
+  copy_rows(from.constant_blocks, constant_blocks, layout.constants, k, to);
+  copy_rows(from.history_values, history_values, layout.values, k, to);
+  copy_rows(from.history_flags, history_flags, layout.flags, k, to);
+}
+
+BlockRows InteractionList::rows(std::size_t j) {
+  return {constant_blocks.data() + j * layout.constants * kLanes, history_values.data() + j * layout.values * kLanes,
+          history_flags.data() + j * layout.flags * kLanes, force_b.data.data() + 3 * kLanes * j,
+          torque_a.data.data() + 3 * kLanes * j, torque_b.data.data() + 3 * kLanes * j};
 }
 
 void Adjacency::build(std::size_t n_particles, const InteractionList& list) {

@@ -1,13 +1,14 @@
-// The law phase over fixed blocks of kLanes interactions (docs/performance.md). The intact and
-// damaged cohesive links of a full block that hold in this step go eight at a time through the
-// law templates instantiated for core/lanes.hpp; every other interaction (other states, links
-// that fail in this step, the last partial block) goes through the scalar evaluate_interaction.
-// Which path a link takes depends on its own state and index only, never on the thread count.
+// The law phase of one model over fixed blocks of kLanes interactions (docs/performance.md). A
+// model with an eight-at-once path (HasLanes) takes the full blocks through it first; every lane
+// it leaves (other states, links that fail in this step, the last partial block), and every lane of
+// a model without one, goes through the model's scalar evaluate. Which path an interaction takes
+// depends on its own state and index only, never on the thread count.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
-#include "laws/interaction.hpp"
+#include "laws/models.hpp"
 #include "solver/interaction_list.hpp"
 #include "solver/particles.hpp"
 
@@ -18,19 +19,49 @@ struct LawEvents {
   std::uint64_t created = 0;             // contacts created
 };
 
-// Evaluates block j (of link_blocks(list.size())) of `list` at the particles' state (positions at t, mid-step velocities of the
-// step dt that led there): histories updated, actions of each interaction stored.
-void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p, const LawSettings& s, double dt,
-                        LawEvents& events);
+// Interaction k of `list` through the model's scalar law (the reference path).
+template <class M>
+void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& p, const typename M::Settings& s,
+                         double dt, LawEvents& events) {
+  const std::uint32_t ia = list.a[k], ib = list.b[k];
+  const bool was_apart = list.state(k) == 0;
+  if (was_apart) {  // an apart candidate: skip the law unless touching
+    const double reach = p.radius[ia] + p.radius[ib];
+    if (norm2(p.position[ib] - p.position[ia]) > reach * reach) {
+      for (Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) v->set(k, Vec3{});
+      return;
+    }
+  }
+  typename M::History h = list.history<M>(k);
+  const PairKinematics kin{p.position[ia], p.position[ib], p.radius[ia], p.radius[ib], p.velocity[ia],
+                           p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
+  const PairActions act = M::evaluate(kin, list.constants<M>(k), s, h);
+  list.set_history<M>(k, h);
+  list.force_b.set(k, act.force_b);
+  list.torque_a.set(k, act.torque_a);
+  list.torque_b.set(k, act.torque_b);
+  if (act.broke_now) (act.failure == FailureMode::tensile ? events.tensile : events.shear) += 1;
+  if (was_apart && M::is_contact(list.state(k))) ++events.created;
+}
 
-// Interaction k of `list` through the scalar law (the reference path).
-void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& p, const LawSettings& s, double dt,
-                         LawEvents& events);
+// The pairs of block j, for a model's eight-at-once code.
+inline BlockPairs block_pairs(const InteractionList& list, std::size_t j, const Particles& p, double dt) {
+  return {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.radius.data(),
+          &list.a[j * kLanes],  &list.b[j * kLanes], dt};
+}
 
-// The eight-at-once part of a full block k0 .. k0 + kLanes - 1: evaluates the intact and damaged
-// links that hold in this step, stores their histories (the normal included) and actions, and
-// returns the lanes it left to the scalar law, bit i for link k0 + i.
-unsigned evaluate_cohesive_lanes(InteractionList& list, std::size_t k0, const Particles& p, const LawSettings& s,
-                                 double dt);
+// Evaluates block j (of link_blocks(list.size())) of `list` at the particles' state (positions at
+// t, mid-step velocities of the step dt that led there): histories updated, actions stored.
+template <class M>
+void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p, const typename M::Settings& s,
+                        double dt, LawEvents& events) {
+  const std::size_t k0 = j * kLanes;
+  const int n = static_cast<int>(std::min<std::size_t>(kLanes, list.size() - k0));
+  unsigned scalar = (1u << n) - 1;
+  if constexpr (HasLanes<M>)
+    if (n == kLanes) scalar = M::evaluate_lanes(block_pairs(list, j, p, dt), list.rows(j), s);
+  for (int i = 0; i < n; ++i)
+    if (scalar >> i & 1u) evaluate_scalar_law<M>(list, k0 + i, p, s, dt, events);
+}
 
 }  // namespace cdem

@@ -10,11 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/pair_search.hpp"
-#include "laws/energy.hpp"
-#include "laws/interaction_law.hpp"
-#include "laws/stiffness.hpp"
 #include "solver/integrator.hpp"
-#include "solver/law_blocks.hpp"
 #include "solver/time_step.hpp"
 
 namespace cdem {
@@ -34,7 +30,8 @@ bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i,
 
 // Why a snapshot cannot be restored into a simulation of n particles ("" when it can): every
 // array the step indexes must have the lengths the step assumes.
-std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool detect_contacts) {
+std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool detect_contacts,
+                            const InteractionModel& model) {
   const Particles& p = s.particles;
   if (p.size() != n) return fmt::format("it holds {} particles, this simulation {}", p.size(), n);
   for (std::size_t len : {p.initial_position.size(), p.velocity.size(), p.angular_velocity.size(), p.rotation.size(),
@@ -47,10 +44,13 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     const std::size_t m = list->size();
     if (list->b.size() != m) return "its interaction arrays differ in length";
     const std::size_t blocks = link_blocks(m);
-    if (list->constant_blocks.size() != constant_block_doubles(m) || list->history_blocks.size() != blocks ||
-        list->force_b.blocks() != blocks ||
+    const InteractionLayout& l = list->layout;
+    if (list->constant_blocks.size() != blocks * l.constants * kLanes ||
+        list->history_values.size() != blocks * l.values * kLanes ||
+        list->history_flags.size() != blocks * l.flags * kLanes || list->force_b.blocks() != blocks ||
         list->torque_a.blocks() != blocks || list->torque_b.blocks() != blocks)
       return "its interaction blocks do not fit its list";
+    if (const std::string why = model.misfit(*list); !why.empty()) return why;
     for (std::size_t k = 0; k < m; ++k)
       if (list->a[k] >= n || list->b[k] >= n) return fmt::format("interaction {} names a particle beyond {}", k, n);
   }
@@ -66,12 +66,15 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
     : particles_(std::move(particles)),
       links_(std::move(links)),
       material_(material),
-      settings_(law_settings(material)),
+      model_(make_interaction_model(material)),
       options_(options),
       groups_(std::move(groups)),
       governor_(omp_get_max_threads(), options.adaptive_threads) {
-  for (std::size_t k = 0; k < links_.size(); ++k)
-    if (links_.state(k) == InteractionState::none) links_.state(k) = InteractionState::intact;
+  if (links_.size() == 0) links_ = InteractionList(model_->layout());
+  if (const std::string why = model_->misfit(links_); !why.empty())
+    throw InputError(fmt::format("the links given to the solver do not fit: {}", why));
+  model_->start_links(links_);
+  candidates_ = InteractionList(model_->layout());
   for (std::uint8_t g : particles_.group)
     if (g > groups_.size())
       throw InputError(fmt::format("particle group {} has no velocity group (only {} defined)", g, groups_.size()));
@@ -90,7 +93,7 @@ SimulationSnapshot Simulation::snapshot() const {
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
-  if (const std::string why = snapshot_misfit(s, particles_.size(), options_.detect_contacts); !why.empty())
+  if (const std::string why = snapshot_misfit(s, particles_.size(), options_.detect_contacts, *model_); !why.empty())
     throw InputError(fmt::format("cannot restore the simulation state: {}", why));
   particles_ = s.particles;
   links_ = s.links;
@@ -121,7 +124,7 @@ void Simulation::set_fixed_time_step(double dt) {
 
 void Simulation::refresh_time_step() {
   const InteractionList* lists[] = {&links_, &candidates_};
-  dt_critical_ = cdem::critical_time_step(particles_, lists, 2, settings_.mtl_enabled);
+  dt_critical_ = cdem::critical_time_step(particles_, lists, 2, *model_);
   if (!std::isfinite(dt_critical_)) dt_critical_ = 0;
   dt_ = dt_fixed_ > 0 ? dt_fixed_ : options_.time_step_safety * dt_critical_;
   if (!(dt_ > 0))
@@ -142,7 +145,7 @@ bool Simulation::verlet_needs_rebuild() const {
 
 void Simulation::rebuild_candidates() {
   const auto pairs = sphere_pairs_within(particles_.position, particles_.radius, 1.0, options_.verlet_skin);
-  InteractionList next;
+  InteractionList next(model_->layout());
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
   for (const SpherePair& p : pairs) {
     if (linked(link_adjacency_, links_, p.a, p.b)) continue;
@@ -150,9 +153,10 @@ void Simulation::rebuild_candidates() {
            (candidates_.a[old] < p.a || (candidates_.a[old] == p.a && candidates_.b[old] < p.b)))
       ++old;
     const bool kept = old < candidates_.size() && candidates_.a[old] == p.a && candidates_.b[old] == p.b;
-    const double ra = particles_.radius[p.a], rb = particles_.radius[p.b];
-    next.add(p.a, p.b, kept ? candidates_.constants(old) : interaction_constants(ra, rb, ra + rb, material_),
-             kept ? candidates_.history(old) : InteractionHistory{});
+    if (kept)
+      next.append(candidates_, old);
+    else
+      model_->add_candidate(next, p.a, p.b, particles_.radius[p.a], particles_.radius[p.b]);
   }
   candidates_ = std::move(next);
   candidate_adjacency_.build(particles_.size(), candidates_);
@@ -161,22 +165,11 @@ void Simulation::rebuild_candidates() {
 
 void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear,
                           std::uint64_t& created) {
-  const long m = static_cast<long>(list.size());
-  const long blocks = static_cast<long>(link_blocks(list.size()));
-  const double dt = dt_previous_;
-  std::uint64_t n_tensile = 0, n_shear = 0, n_created = 0;
-#pragma omp parallel for schedule(static) reduction(+ : n_tensile, n_shear, n_created) \
-    if (m > options_.min_parallel_items) num_threads(governor_.threads())
-  for (long j = 0; j < blocks; ++j) {
-    LawEvents events;
-    evaluate_law_block(list, static_cast<std::size_t>(j), particles_, settings_, dt, events);
-    n_tensile += events.tensile;
-    n_shear += events.shear;
-    n_created += events.created;
-  }
-  tensile += n_tensile;
-  shear += n_shear;
-  created += n_created;
+  const LawEvents events = model_->evaluate(list, particles_, dt_previous_, governor_.threads(),
+                                            options_.min_parallel_items);
+  tensile += events.tensile;
+  shear += events.shear;
+  created += events.created;
 }
 
 void Simulation::gather() {
@@ -282,7 +275,7 @@ void Simulation::measure_energy() {
 
 std::size_t Simulation::active_contacts() const {
   std::size_t n = 0;
-  for (std::size_t k = 0; k < candidates_.size(); ++k) n += candidates_.state(k) == InteractionState::contact;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) n += model_->is_contact(candidates_.state(k));
   return n;
 }
 
@@ -291,7 +284,7 @@ double Simulation::elastic_energy() const {
   for (const InteractionList* list : {&links_, &candidates_})
     for (std::size_t k = 0; k < list->size(); ++k) {
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e += interaction_elastic_energy(d, list->constants(k), settings_, list->history(k));
+      e += model_->elastic_energy(*list, k, d);
     }
   return e;
 }
@@ -306,7 +299,7 @@ Vec3 Simulation::group_force(std::uint8_t group) const {
 std::vector<double> Simulation::particle_damage() const {
   std::vector<double> broken(particles_.size(), 0.0), total(particles_.size(), 0.0);
   for (std::size_t k = 0; k < links_.size(); ++k) {
-    const double b = links_.state(k) == InteractionState::broken ? 1.0 : 0.0;
+    const double b = model_->is_broken(links_.state(k)) ? 1.0 : 0.0;
     for (std::uint32_t i : {links_.a[k], links_.b[k]}) {
       broken[i] += b;
       total[i] += 1;

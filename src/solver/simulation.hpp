@@ -4,12 +4,14 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "laws/interaction.hpp"
 #include "laws/material.hpp"
 #include "solver/interaction_list.hpp"
+#include "solver/interaction_model.hpp"
 #include "solver/particles.hpp"
 #include "solver/thread_governor.hpp"
 
@@ -52,8 +54,8 @@ struct SimulationSnapshot {
 
 class Simulation {
  public:
-  // links: the initial cohesive links (their histories set to intact); groups: velocity groups
-  // referred to by Particles::group (1-based).
+  // links: the initial links of material.model's model (those of a bonded model whose state is 0
+  // start as the model's new links); groups: velocity groups referred to by Particles::group (1-based).
   Simulation(Particles particles, InteractionList links, const Material& material, SolverOptions options,
              std::vector<VelocityGroup> groups = {});
 
@@ -91,6 +93,7 @@ class Simulation {
   const FailureCounts& failures() const { return failures_; }
   const PhaseTimes& phase_times() const { return times_; }
   const Material& material() const { return material_; }
+  const InteractionModel& model() const { return *model_; }
 
   // Energies at the time t of a force evaluation, when positions, histories and forces agree:
   // elastic energy of the interactions at x(t), kinetic energy with the on-step velocities
@@ -118,7 +121,7 @@ class Simulation {
   InteractionList links_, candidates_;
   Adjacency link_adjacency_, candidate_adjacency_;
   Material material_;
-  LawSettings settings_;
+  std::shared_ptr<const InteractionModel> model_;
   SolverOptions options_;
   std::vector<VelocityGroup> groups_;
   std::vector<Vec3> position_at_build_;

@@ -6,7 +6,7 @@
 namespace cdem {
 
 double critical_time_step(const Particles& p, const InteractionList* const* lists, int n_lists,
-                          bool include_rolling) {
+                          const InteractionModel& model) {
   const std::size_t n = p.size();
   std::vector<Vec3> k_trans(n), k_rot(n);
   for (int l = 0; l < n_lists; ++l) {
@@ -16,19 +16,19 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
       const Vec3 branch = p.position[ib] - p.position[ia];
       const double d = norm(branch);
       // A candidate that touches becomes a contact at its next evaluation: count it already.
-      if (list.state(k) == InteractionState::none && d > p.radius[ia] + p.radius[ib]) continue;
+      if (list.state(k) == 0 && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
-      const InteractionConstants c = list.constants(k);
-      const double kr = include_rolling ? c.rolling_stiffness : 0.0;
+      const PairStiffness c = model.stiffness(list, k);
+      const double kr = c.rolling;
       for (int ax = 0; ax < 3; ++ax) {
         const double n2 = nrm[ax] * nrm[ax];
-        const double kt = (c.normal_stiffness - c.shear_stiffness) * n2 + c.shear_stiffness;
+        const double kt = (c.normal - c.shear) * n2 + c.shear;
         k_trans[ia][ax] += kt;
         k_trans[ib][ax] += kt;
         const double ra = p.radius[ia] + half_gap, rb = p.radius[ib] + half_gap;
-        k_rot[ia][ax] += (c.shear_stiffness * ra * ra + kr) * (1 - n2);
-        k_rot[ib][ax] += (c.shear_stiffness * rb * rb + kr) * (1 - n2);
+        k_rot[ia][ax] += (c.shear * ra * ra + kr) * (1 - n2);
+        k_rot[ib][ax] += (c.shear * rb * rb + kr) * (1 - n2);
       }
     }
   }

@@ -21,13 +21,13 @@ TEST(Assembly, ReachesTheTargetCoordinationWithinTolerance) {
     AssemblyOptions o;
     o.coordination = z;
     o.coordination_over = CoordinationCount::all;
-    const Assembly a = assemble(specimen, Material{}, o);
+    const Assembly a = assemble(specimen, o);
     EXPECT_NEAR(a.coordination, z, 0.05) << "target " << z;
     EXPECT_NEAR(2.0 * a.links.size() / a.spheres.size(), a.coordination, 1e-12);
     EXPECT_GE(a.lambda, 0.0);
     EXPECT_GT(a.coordination_interior, a.coordination);  // surface DEs have fewer neighbours
     o.coordination_over = CoordinationCount::interior;
-    const Assembly b = assemble(specimen, Material{}, o);
+    const Assembly b = assemble(specimen, o);
     EXPECT_NEAR(b.coordination_interior, z, 0.05) << "target " << z;
     EXPECT_LT(b.lambda, a.lambda);  // the interior is reached with fewer links than the all-DE count needs
     EXPECT_LT(b.coordination, z);
@@ -41,7 +41,7 @@ TEST(Assembly, InteriorCountOfAnFccLatticeIsItsTwelveTouchingNeighbours) {
   const SpherePacking fcc = testing::fcc_packing(6, 6, 6, spacing, r, r, 0.0, 1);
   AssemblyOptions o;
   o.coordination = 12;
-  const Assembly interior = assemble(fcc, Material{}, o);
+  const Assembly interior = assemble(fcc, o);
   EXPECT_NEAR(interior.lambda, 1.0, 1e-12);
   EXPECT_DOUBLE_EQ(interior.coordination_interior, 12.0);
   EXPECT_LT(interior.coordination, 12.0);  // the surface DEs miss the neighbours beyond the faces
@@ -50,7 +50,7 @@ TEST(Assembly, InteriorCountOfAnFccLatticeIsItsTwelveTouchingNeighbours) {
     EXPECT_EQ(interior.near_surface[i], !(interior.surface_distance[i] > 2 * r)) << i;
 
   o.coordination_over = CoordinationCount::all;
-  const Assembly all = assemble(fcc, Material{}, o);
+  const Assembly all = assemble(fcc, o);
   EXPECT_GE(all.lambda, std::sqrt(2.0) * (1 - 1e-12));  // the second shell is needed to make up for the surface
   EXPECT_GT(all.coordination_interior, 16.0);  // DEs just deeper than 2 rmax miss a few second neighbours
   EXPECT_DOUBLE_EQ(all.coordination_profile.back().coordination, 18.0);
@@ -61,7 +61,7 @@ TEST(Assembly, InteriorCountOfAnFccLatticeIsItsTwelveTouchingNeighbours) {
 // bands are contiguous, and the deepest band of the lattice has its bulk coordination.
 TEST(Assembly, CoordinationProfileAddsUpToTheWholeSpecimen) {
   const double spacing = 0.02, r = spacing / (2 * std::sqrt(2.0));
-  const Assembly a = assemble(testing::fcc_packing(6, 6, 6, spacing, r, r, 0.0, 1), Material{}, AssemblyOptions{});
+  const Assembly a = assemble(testing::fcc_packing(6, 6, 6, spacing, r, r, 0.0, 1), AssemblyOptions{});
   ASSERT_GE(a.coordination_profile.size(), 3u);
   std::size_t count = 0;
   double ends = 0;
@@ -84,9 +84,9 @@ TEST(Assembly, CoordinationProfileAddsUpToTheWholeSpecimen) {
 // it), so the interior keeps every link and only those; the skin DEs gain.
 TEST(Assembly, LinkedSkinAddsLinksBetweenSkinDEsOnly) {
   AssemblyOptions o;
-  const Assembly bare = assemble(specimen, Material{}, o);
+  const Assembly bare = assemble(specimen, o);
   o.link_skin = true;
-  const Assembly linked = assemble(specimen, Material{}, o);
+  const Assembly linked = assemble(specimen, o);
   ASSERT_EQ(bare.lambda, linked.lambda);
   std::vector<int> before(bare.spheres.size()), after(bare.spheres.size());
   for (const auto& l : bare.links) ++before[l[0]], ++before[l[1]];
@@ -116,14 +116,14 @@ TEST(Assembly, SurfaceDistancesGivenAreUsedInTheInputOrder) {
   o.coordination = 6;
   o.surface_distance.resize(fcc.size());
   for (std::size_t i = 0; i < fcc.size(); ++i) o.surface_distance[i] = fcc.centre[i].x;  // a surface at x = 0 only
-  const Assembly a = assemble(fcc, Material{}, o);
+  const Assembly a = assemble(fcc, o);
   for (std::size_t i = 0; i < a.spheres.size(); ++i) EXPECT_EQ(a.surface_distance[i], a.spheres.centre[i].x);
   o.surface_distance.pop_back();
-  EXPECT_THROW(assemble(fcc, Material{}, o), InputError);
+  EXPECT_THROW(assemble(fcc, o), InputError);
 }
 
 TEST(Assembly, LinksAreExactlyThePairsWithinLambda) {
-  const Assembly a = assemble(specimen, Material{}, AssemblyOptions{});
+  const Assembly a = assemble(specimen, AssemblyOptions{});
   std::set<std::pair<std::uint32_t, std::uint32_t>> linked;
   for (const auto& l : a.links) linked.insert({l[0], l[1]});
   const auto& s = a.spheres;
@@ -134,24 +134,19 @@ TEST(Assembly, LinksAreExactlyThePairsWithinLambda) {
     }
 }
 
-TEST(Assembly, EachLinkCarriesItsOwnConstantsAtItsInitialDistance) {
-  Material m;
-  const Assembly a = assemble(specimen, m, AssemblyOptions{});
-  for (std::size_t k = 0; k < a.links.size(); k += 97) {
+TEST(Assembly, EachLinkIsStressFreeAtItsInitialDistance) {
+  const Assembly a = assemble(specimen, AssemblyOptions{});
+  ASSERT_EQ(a.link_distance.size(), a.links.size());
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
     const auto [i, j] = a.links[k];
-    const double d = norm(a.spheres.centre[j] - a.spheres.centre[i]);
-    const InteractionConstants expected = interaction_constants(a.spheres.radius[i], a.spheres.radius[j], d, m);
-    EXPECT_DOUBLE_EQ(a.constants[k].initial_distance, d);
-    EXPECT_DOUBLE_EQ(a.constants[k].normal_stiffness, expected.normal_stiffness);
-    EXPECT_DOUBLE_EQ(a.constants[k].rolling_stiffness, expected.rolling_stiffness);
-    EXPECT_DOUBLE_EQ(a.constants[k].interaction_area, M_PI * std::pow(std::min(a.spheres.radius[i], a.spheres.radius[j]), 2));
+    EXPECT_EQ(a.link_distance[k], norm(a.spheres.centre[j] - a.spheres.centre[i])) << k;
   }
 }
 
 TEST(Assembly, PlatensAreTheDEsNearTheEndsOfX) {
   AssemblyOptions o;
   o.platen_thickness = 0.03;
-  const Assembly a = assemble(specimen, Material{}, o);
+  const Assembly a = assemble(specimen, o);
   int low = 0, high = 0;
   for (std::size_t i = 0; i < a.spheres.size(); ++i) {
     const double x = a.spheres.centre[i].x;
@@ -165,7 +160,7 @@ TEST(Assembly, PlatensAreTheDEsNearTheEndsOfX) {
 }
 
 TEST(Assembly, CompactnessIsSolidOverBoxVolume) {
-  const Assembly a = assemble(specimen, Material{}, AssemblyOptions{});
+  const Assembly a = assemble(specimen, AssemblyOptions{});
   double solid = 0;
   for (double r : specimen.radius) solid += 4.0 / 3.0 * M_PI * r * r * r;
   EXPECT_NEAR(a.compactness, solid / a.volume(), 1e-12);
@@ -174,7 +169,7 @@ TEST(Assembly, CompactnessIsSolidOverBoxVolume) {
 }
 
 TEST(Assembly, RenumberingKeepsTheSpheres) {
-  const Assembly a = assemble(specimen, Material{}, AssemblyOptions{});
+  const Assembly a = assemble(specimen, AssemblyOptions{});
   ASSERT_EQ(a.source_index.size(), specimen.size());
   std::vector<std::uint32_t> sorted = a.source_index;
   std::sort(sorted.begin(), sorted.end());
@@ -189,22 +184,22 @@ TEST(Assembly, RefusesBadPackings) {
   SpherePacking one;
   one.centre = {{0, 0, 0}};
   one.radius = {0.01};
-  EXPECT_THROW(assemble(one, Material{}, AssemblyOptions{}), InputError);
+  EXPECT_THROW(assemble(one, AssemblyOptions{}), InputError);
   SpherePacking bad = specimen;
   bad.radius[3] = -1;
-  EXPECT_THROW(assemble(bad, Material{}, AssemblyOptions{}), InputError);
+  EXPECT_THROW(assemble(bad, AssemblyOptions{}), InputError);
   AssemblyOptions impossible;
   impossible.coordination = 1000;
-  EXPECT_THROW(assemble(specimen, Material{}, impossible), InputError);
+  EXPECT_THROW(assemble(specimen, impossible), InputError);
   AssemblyOptions too_thin;  // no DE lies 2 rmax deep in a slab one cell thick
-  EXPECT_THROW(assemble(testing::fcc_packing(6, 6, 1, 0.02, 0.007, 0.007, 0.0, 1), Material{}, too_thin), InputError);
+  EXPECT_THROW(assemble(testing::fcc_packing(6, 6, 1, 0.02, 0.007, 0.007, 0.0, 1), too_thin), InputError);
 }
 
 TEST(Assembly, RefusesCoincidentCentresNamingThem) {
   SpherePacking twin = specimen;
   twin.centre[5] = twin.centre[9];
   try {
-    assemble(twin, Material{}, AssemblyOptions{});
+    assemble(twin, AssemblyOptions{});
     FAIL() << "a duplicated sphere was accepted";
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -221,7 +216,7 @@ TEST(Assembly, LambdaIsNeverBelowOne) {
   AssemblyOptions o;
   o.coordination = 4;
   o.coordination_over = CoordinationCount::all;
-  const Assembly a = assemble(dense, Material{}, o);
+  const Assembly a = assemble(dense, o);
   EXPECT_EQ(a.lambda, 1.0);
   EXPECT_GT(a.coordination, 4.0);
   for (std::uint32_t i = 0; i < a.spheres.size(); ++i)

@@ -72,7 +72,8 @@ TEST(Checkpoint, ResumedRunEndsBitwiseWhereTheUninterruptedRunEnds) {
   EXPECT_TRUE(testing::same_bits(a.particles.velocity, b.particles.velocity));
   EXPECT_TRUE(testing::same_bits(a.particles.angular_velocity, b.particles.angular_velocity));
   EXPECT_TRUE(testing::same_bits(a.particles.rotation, b.particles.rotation));
-  EXPECT_TRUE(testing::same_bits(a.links.history_blocks, b.links.history_blocks));
+  EXPECT_TRUE(testing::same_bits(a.links.history_values, b.links.history_values));
+  EXPECT_TRUE(testing::same_bits(a.links.history_flags, b.links.history_flags));
   EXPECT_TRUE(testing::same_bits(a.time, b.time));
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.failures.tensile, b.failures.tensile);

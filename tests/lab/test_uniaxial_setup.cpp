@@ -12,7 +12,7 @@ namespace {
 Assembly small_prism(double platen_thickness) {
   AssemblyOptions o;
   o.platen_thickness = platen_thickness;
-  return assemble(testing::fcc_packing(6, 2, 2, 0.02, 0.005, 0.0075, 0.05, 2), Material{}, o);
+  return assemble(testing::fcc_packing(6, 2, 2, 0.02, 0.005, 0.0075, 0.05, 2), o);
 }
 
 TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {

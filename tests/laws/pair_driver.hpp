@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "laws/energy.hpp"
-#include "laws/interaction_law.hpp"
+#include "laws/cohesive_mtl_law.hpp"
 #include "laws/material.hpp"
 #include "laws/stiffness.hpp"
 

@@ -3,6 +3,7 @@
 // become contacts.
 #include <gtest/gtest.h>
 
+#include "laws/cohesive_mtl_model.hpp"
 #include "laws/stiffness.hpp"
 #include "solver/simulation.hpp"
 
@@ -24,7 +25,7 @@ InteractionHistory slide_contact(double skin, int steps) {
   Simulation sim(std::move(p), InteractionList{}, m, o, {fixed, moving});
   sim.run(static_cast<std::uint64_t>(steps));
   EXPECT_EQ(sim.contacts_created(), 1u);
-  return sim.contacts().history(0);
+  return sim.contacts().history<CohesiveMtlModel>(0);
 }
 
 TEST(SolverContacts, HistorySurvivesVerletRebuilds) {
@@ -45,14 +46,14 @@ TEST(SolverContacts, LinkedPairsAreNeverContacts) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add(0, 1, interaction_constants(r, r, 2 * r - 1e-6, m), intact);
+  links.add<CohesiveMtlModel>(0, 1, interaction_constants(r, r, 2 * r - 1e-6, m), intact);
   VelocityGroup fixed, moving;
   moving.velocity = {-1e-3, 0, 0};
   Simulation sim(std::move(p), std::move(links), m, SolverOptions{}, {fixed, moving});
   sim.run(500);
   EXPECT_EQ(sim.contacts().size(), 0u);
   EXPECT_EQ(sim.contacts_created(), 0u);
-  EXPECT_EQ(sim.links().state(0), InteractionState::intact);
+  EXPECT_EQ(sim.links().history<CohesiveMtlModel>(0).state, InteractionState::intact);
 }
 
 }  // namespace

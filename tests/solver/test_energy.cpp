@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laws/cohesive_mtl_model.hpp"
 #include "laws/stiffness.hpp"
 #include "support/cluster.hpp"
 #include "support/lattice_packing.hpp"
@@ -47,15 +48,15 @@ Simulation two_sphere_oscillator(double safety) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add(0, 1, interaction_constants(r, r, 2 * r, m), intact);
+  links.add<CohesiveMtlModel>(0, 1, interaction_constants(r, r, 2 * r, m), intact);
   return Simulation(std::move(p), std::move(links), m, undamped(safety));
 }
 
 TEST(SolverEnergy, TwoSphereOscillatorConservesEnergy) {
   Simulation sim = two_sphere_oscillator(0.02);
   EXPECT_LT(max_energy_drift(sim, 100000), 1e-3);
-  EXPECT_EQ(sim.links().state(0), InteractionState::intact);  // stayed elastic: the test is fair
-  EXPECT_GT(norm(sim.links().history(0).shear_force), 0.0);
+  EXPECT_EQ(sim.links().history<CohesiveMtlModel>(0).state, InteractionState::intact);  // stayed elastic: the test is fair
+  EXPECT_GT(norm(sim.links().history<CohesiveMtlModel>(0).shear_force), 0.0);
 }
 
 Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
@@ -65,7 +66,7 @@ Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
   const SpherePacking packing = testing::fcc_packing(2, 2, 2, 0.02, r_min, r_max, 0.05, 7);
   AssemblyOptions ao;
   ao.coordination = 6;
-  const Assembly a = assemble(packing, m, ao);
+  const Assembly a = assemble(packing, ao);
   Particles p = testing::particles_of(a, 3900, false);
   std::mt19937_64 rng(3);
   auto jiggle = [&rng] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5); };
@@ -73,12 +74,12 @@ Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
     p.velocity[i] = {0.1 * jiggle(), 0.1 * jiggle(), 0.1 * jiggle()};
     p.angular_velocity[i] = {10 * jiggle(), 10 * jiggle(), 10 * jiggle()};
   }
-  return Simulation(std::move(p), testing::intact_links(a), m, undamped(safety));
+  return Simulation(std::move(p), testing::intact_links(a, m), m, undamped(safety));
 }
 
 bool all_intact(const Simulation& sim) {
   for (std::size_t k = 0; k < sim.links().size(); ++k)
-    if (sim.links().state(k) != InteractionState::intact) return false;
+    if (sim.links().history<CohesiveMtlModel>(k).state != InteractionState::intact) return false;
   return true;
 }
 

@@ -72,7 +72,7 @@ Links random_links(std::size_t n, std::uint64_t seed) {
       out.particles.velocity[i] = 1e-3 * unit();
       out.particles.angular_velocity[i] = 0.1 * unit();
     }
-    out.list.add(static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1), con, h);
+    out.list.add<CohesiveMtlModel>(static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1), con, h);
     out.cases.push_back(c);
   }
   return out;
@@ -92,12 +92,12 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
   LawEvents lane_events, scalar_events;
   std::size_t left = 0, yielding = 0, damaged_after = 0;
   for (std::size_t j = 0; j < link_blocks(start.list.size()); ++j) {
-    const unsigned to_scalar = evaluate_cohesive_lanes(lanes.list, j * kLanes, lanes.particles, s, kDt);
+    const unsigned to_scalar = CohesiveMtlModel::evaluate_lanes(block_pairs(lanes.list, j, lanes.particles, kDt), lanes.list.rows(j), s);
     for (int i = 0; i < kLanes; ++i) {
       const std::size_t k = j * kLanes + i;
-      const InteractionState before = start.list.state(k);
+      const InteractionState before = start.list.history<CohesiveMtlModel>(k).state;
       LawEvents events;
-      evaluate_scalar_law(scalar.list, k, scalar.particles, s, kDt, events);
+      evaluate_scalar_law<CohesiveMtlModel>(scalar.list, k, scalar.particles, s, kDt, events);
       scalar_events.tensile += events.tensile;
       scalar_events.shear += events.shear;
       // The lanes leave exactly the other states and the links failing now to the scalar law.
@@ -105,9 +105,9 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_EQ((to_scalar >> i & 1u) != 0, !cohesive || events.tensile + events.shear > 0) << "link " << k;
       if (to_scalar >> i & 1u) {
         ++left;
-        evaluate_scalar_law(lanes.list, k, lanes.particles, s, kDt, lane_events);
+        evaluate_scalar_law<CohesiveMtlModel>(lanes.list, k, lanes.particles, s, kDt, lane_events);
       }
-      const InteractionHistory x = lanes.list.history(k), y = scalar.list.history(k);
+      const InteractionHistory x = lanes.list.history<CohesiveMtlModel>(k), y = scalar.list.history<CohesiveMtlModel>(k);
       const std::string at = " of link " + std::to_string(k);
       EXPECT_EQ(x.state, y.state) << at;
       EXPECT_EQ(x.failure, y.failure) << at;
@@ -119,7 +119,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(lanes.list.force_b[k], scalar.list.force_b[k], "force" + at));
       EXPECT_TRUE(same(lanes.list.torque_a[k], scalar.list.torque_a[k], "torque on a" + at));
       EXPECT_TRUE(same(lanes.list.torque_b[k], scalar.list.torque_b[k], "torque on b" + at));
-      const InteractionConstants con = start.list.constants(k);  // |Mr| = Mplas after a yield
+      const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k);  // |Mr| = Mplas after a yield
       const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
@@ -141,13 +141,13 @@ TEST(LawBlocks, HoldingLinksStayInTheLanes) {
   for (std::size_t k = 0; k < links.list.size(); ++k) {
     InteractionHistory h;
     h.state = InteractionState::intact;
-    links.list.set_history(k, h);
+    links.list.set_history<CohesiveMtlModel>(k, h);
     const Vec3 xa = links.particles.position[2 * k], xb = links.particles.position[2 * k + 1];
-    links.particles.position[2 * k + 1] = xa + links.list.constants(k).initial_distance * ((xb - xa) / norm(xb - xa));
+    links.particles.position[2 * k + 1] = xa + links.list.constants<CohesiveMtlModel>(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
   for (std::size_t j = 0; j < link_blocks(links.list.size()); ++j)
-    EXPECT_EQ(evaluate_cohesive_lanes(links.list, j * kLanes, links.particles, s, kDt), 0u) << "block " << j;
+    EXPECT_EQ(CohesiveMtlModel::evaluate_lanes(block_pairs(links.list, j, links.particles, kDt), links.list.rows(j), s), 0u) << "block " << j;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "laws/cohesive_mtl_model.hpp"
 #include "core/floating_point.hpp"
 #include "support/crushed_prism.hpp"
 
@@ -48,7 +49,7 @@ TEST(SolverThreads, OneAndTwoThreadsGiveBitwiseEqualStates) {
   EXPECT_EQ(one.contacts, two.contacts);
   bool same_history = one.links.size() == two.links.size();
   for (std::size_t k = 0; same_history && k < one.links.size(); ++k) {
-    const InteractionHistory x = one.links.history(k), y = two.links.history(k);
+    const InteractionHistory x = one.links.history<CohesiveMtlModel>(k), y = two.links.history<CohesiveMtlModel>(k);
     same_history = x.state == y.state && x.shear_force == y.shear_force && x.rolling_angle == y.rolling_angle;
   }
   EXPECT_TRUE(same_history);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "laws/cohesive_mtl_model.hpp"
 #include "core/error.hpp"
 #include "laws/stiffness.hpp"
 #include "support/cluster.hpp"
@@ -25,14 +26,14 @@ Simulation loaded_cluster(bool mtl) {
   const SpherePacking packing = testing::fcc_packing(2, 2, 2, 0.02, r_max == 0.006 ? 0.006 : 0.005, r_max, 0.05, 11);
   AssemblyOptions ao;
   ao.coordination = 6;
-  const Assembly a = assemble(packing, m, ao);
+  const Assembly a = assemble(packing, ao);
   Particles p = testing::particles_of(a, 3900, false);
   for (std::size_t i = 0; i < p.size(); ++i) p.angular_velocity[i] = {3.0 * (i % 3), -2.0 * (i % 2), 1.0};
   p.velocity[0] = {0.05, 0.02, -0.03};
   SolverOptions o;
   o.local_damping = 0;
   o.time_step_safety = 1.0;  // the critical estimate itself, no margin
-  return Simulation(std::move(p), testing::intact_links(a), m, o);
+  return Simulation(std::move(p), testing::intact_links(a, m), m, o);
 }
 
 TEST(SolverTimeStep, TwoSpheresMatchTheAnalyticCriticalStep) {
@@ -48,7 +49,7 @@ TEST(SolverTimeStep, TwoSpheresMatchTheAnalyticCriticalStep) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add(0, 1, c, intact);
+  links.add<CohesiveMtlModel>(0, 1, c, intact);
   Simulation sim(std::move(p), std::move(links), m, SolverOptions{});
   const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
   const double inertia = 0.4 * mass * r * r;

@@ -1,15 +1,20 @@
 // A bonded cluster ready for the solver, built through the real assembly.
 #pragma once
 #include "assembly/assembly.hpp"
+#include "laws/cohesive_mtl_model.hpp"
 #include "solver/simulation.hpp"
 
 namespace cdem::testing {
 
-inline InteractionList intact_links(const Assembly& a) {
+// The assembly's links as new links of the paper's model (the material's constants, Eq. 2).
+inline InteractionList intact_links(const Assembly& a, const Material& m) {
   InteractionList links;
-  InteractionHistory intact;
-  intact.state = InteractionState::intact;
-  for (std::size_t k = 0; k < a.links.size(); ++k) links.add(a.links[k][0], a.links[k][1], a.constants[k], intact);
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
+    const auto [i, j] = a.links[k];
+    links.add<CohesiveMtlModel>(i, j, CohesiveMtlModel::link_constants(a.spheres.radius[i], a.spheres.radius[j],
+                                                                       a.link_distance[k], m),
+                                CohesiveMtlModel::link_history());
+  }
   return links;
 }
 

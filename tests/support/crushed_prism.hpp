@@ -14,12 +14,12 @@ inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x =
   AssemblyOptions ao;
   ao.platen_thickness = 0.012;
   ao.coordination = coordination;
-  const Assembly a = assemble(packing, m, ao);
+  const Assembly a = assemble(packing, ao);
   VelocityGroup low, high;
   low.velocity = {3.0, 0, 0};
   high.velocity = {-3.0, 0, 0};
   low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
-  return Simulation(particles_of(a, 3900, true), intact_links(a), m, options, {low, high});
+  return Simulation(particles_of(a, 3900, true), intact_links(a, m), m, options, {low, high});
 }
 
 }  // namespace cdem::testing

@@ -1,51 +1,18 @@
-// One evaluation of an interaction (cohesive link, broken link or contact) over one time step:
-// the pure function that both the solver and `cdem law` call. MODEL.md sections 1.1-1.7. The
-// pieces of a cohesive link that holds are templates on the number type, which the solver also
-// instantiates for eight links at once (solver/law_blocks.cpp); the rest is for one interaction.
+// One evaluation of an interaction of the paper's model (cohesive link, broken link or contact) over
+// one time step: the pure function that both the solver and `cdem law` call, docs/model.md 1.1-1.7.
+// The pieces of a cohesive link that holds are templates on the number type, which the model also
+// instantiates for eight links at once (laws/cohesive_mtl_lanes.cpp); the rest is for one interaction.
 #pragma once
 #include "laws/cohesive_normal.hpp"
 #include "laws/interaction.hpp"
+#include "laws/pair_geometry.hpp"
 #include "laws/rolling.hpp"
 #include "laws/shear.hpp"
 
 namespace cdem {
 
-// Geometry of the pair at t, with the normal of the previous evaluation.
-template <class T>
-struct PairGeometryOf {
-  T distance;            // D
-  Vec3Of<T> normal;      // n, from a to b
-  Vec3Of<T> normal_old;  // n at the previous step (n itself at the first evaluation)
-  T branch_a;            // ra = Ra + (D - Ra - Rb)/2: a's centre to the contact point (MODEL.md 1.1)
-  T branch_b;            // rb = Rb + (D - Ra - Rb)/2, so that ra + rb = D
-  Vec3Of<T> spin;        // rotation of the contact frame over the step (shear.hpp frame_spin)
-};
-using PairGeometry = PairGeometryOf<double>;
-
-// stored_normal: n of the previous evaluation, zero before the first one.
-template <class T>
-inline PairGeometryOf<T> pair_geometry(const PairKinematicsOf<T>& k, const Vec3Of<T>& stored_normal) {
-  const Vec3Of<T> branch = k.position_b - k.position_a;
-  const T distance = norm(branch);
-  const Vec3Of<T> normal = branch / distance;
-  const T half_gap = 0.5 * (distance - k.radius_a - k.radius_b);
-  const Vec3Of<T> normal_old = select(norm2(stored_normal) > 0, stored_normal, normal);
-  const T twist = twist_angle(k.angular_velocity_a, k.angular_velocity_b, normal, k.dt);
-  return {distance, normal, normal_old, k.radius_a + half_gap, k.radius_b + half_gap,
-          frame_spin(normal_old, normal, twist)};
-}
 inline PairGeometry pair_geometry(const PairKinematics& k, const InteractionHistory& h) {
   return pair_geometry(k, h.normal);
-}
-
-// The stored shear force carried to the new plane plus the elastic increment -Ks dUs.
-template <class T>
-inline Vec3Of<T> trial_shear_force(const PairKinematicsOf<T>& k, const PairGeometryOf<T>& g, const T& shear_stiffness,
-                                   const Vec3Of<T>& shear_force) {
-  const Vec3Of<T> carried = carry_with_spin(shear_force, g.spin);
-  const Vec3Of<T> increment = shear_increment(k.velocity_a, k.velocity_b, k.angular_velocity_a,
-                                              k.angular_velocity_b, g.normal, g.branch_a, g.branch_b, k.dt);
-  return tangential(carried - shear_stiffness * increment, g.normal);
 }
 
 // Advances theta_r and theta_p (rolling_angle, plastic_rolling_angle) by one step and returns the
@@ -77,21 +44,6 @@ inline void reset_friction_history(InteractionHistory& h) {
   h.shear_force = {};
   h.rolling_angle = {};
   h.plastic_rolling_angle = {};
-}
-
-// Force F = Fn n + Fs on b at the contact point, -F on a, and the MTL moment (+M on b, -M on a).
-template <class T>
-inline PairActionsOf<T> pair_actions(const PairGeometryOf<T>& g, const std::type_identity_t<T>& normal_force,
-                                     const Vec3Of<std::type_identity_t<T>>& shear_force,
-                                     const Vec3Of<std::type_identity_t<T>>& moment) {
-  PairActionsOf<T> out;
-  out.normal_force = normal_force;
-  out.force_b = normal_force * g.normal + shear_force;
-  const Vec3Of<T> n_cross_fs = cross(g.normal, shear_force);  // n x F = n x Fs
-  out.torque_a = -g.branch_a * n_cross_fs - moment;           // ra n x (-F) - Mr
-  out.torque_b = -g.branch_b * n_cross_fs + moment;           // (-rb n) x F + Mr
-  out.rolling_moment = moment;
-  return out;
 }
 
 // Compression and Coulomb friction about a reference distance, the law of a broken link
@@ -164,6 +116,7 @@ inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, 
     h.shear_force = cap_shear_force(trial.shear_force, normal_force * s.tan_friction_contact);
     PairActions out = pair_actions(g, normal_force, h.shear_force, {});
     out.broke_now = true;
+    out.failure = h.failure;
     return out;
   }
   h.max_opening = trial.normal.max_opening;

@@ -1,0 +1,100 @@
+#include "solver/interaction_model.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "laws/models.hpp"
+
+namespace cdem {
+namespace {
+
+// The solver's view of model M, with the settings of one material.
+template <InteractionModelPolicy M>
+class ModelAdapter final : public InteractionModel {
+ public:
+  explicit ModelAdapter(const Material& m) : material_(m), settings_(M::settings(m)), layout_(layout_of<M>()) {}
+
+  std::string_view name() const override { return M::name; }
+  bool bonded() const override { return M::bonded; }
+  InteractionLayout layout() const override { return layout_; }
+  std::string_view state_name(std::uint8_t state) const override {
+    return state < M::state_names.size() ? M::state_names[state] : std::string_view("invalid");
+  }
+  bool is_contact(std::uint8_t state) const override { return M::is_contact(state); }
+  bool is_broken(std::uint8_t state) const override { return M::is_broken(state); }
+
+  void add_link(InteractionList& list, std::uint32_t a, std::uint32_t b, double ra, double rb,
+                double initial_distance) const override {
+    list.add<M>(a, b, M::link_constants(ra, rb, initial_distance, material_), M::link_history());
+  }
+  void add_candidate(InteractionList& list, std::uint32_t a, std::uint32_t b, double ra, double rb) const override {
+    list.add<M>(a, b, M::contact_constants(ra, rb, material_), typename M::History{});
+  }
+
+  void start_links(InteractionList& links) const override {
+    if (!M::bonded) return;
+    for (std::size_t k = 0; k < links.size(); ++k)
+      if (links.state(k) == 0) links.set_history<M>(k, M::link_history());
+  }
+
+  LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads,
+                     long min_parallel) const override {
+    const long m = static_cast<long>(list.size());
+    const long blocks = static_cast<long>(link_blocks(list.size()));
+    std::uint64_t tensile = 0, shear = 0, created = 0;
+#pragma omp parallel for schedule(static) reduction(+ : tensile, shear, created) if (m > min_parallel) \
+    num_threads(threads)
+    for (long j = 0; j < blocks; ++j) {
+      LawEvents events;
+      evaluate_law_block<M>(list, static_cast<std::size_t>(j), p, settings_, dt, events);
+      tensile += events.tensile;
+      shear += events.shear;
+      created += events.created;
+    }
+    return {tensile, shear, created};
+  }
+
+  PairStiffness stiffness(const InteractionList& list, std::size_t k) const override {
+    return M::stiffness(list.constants<M>(k), settings_);
+  }
+  double elastic_energy(const InteractionList& list, std::size_t k, double distance) const override {
+    return M::elastic_energy(distance, list.constants<M>(k), settings_, list.history<M>(k));
+  }
+  double dissipated_energy(const InteractionList& list, std::size_t k) const override {
+    return M::dissipated_energy(list.constants<M>(k), settings_, list.history<M>(k));
+  }
+
+  std::string misfit(const InteractionList& list) const override {
+    if (!(list.layout == layout_) && list.size() > 0)
+      return fmt::format("its interactions are not those of the {} model", M::name);
+    for (std::size_t f = 0; f < layout_.flags && list.size() > 0; ++f)
+      for (std::size_t j = 0; j < link_blocks(list.size()); ++j)
+        for (std::size_t i = 0; i < kLanes; ++i) {
+          const std::uint8_t v = list.history_flags[(j * layout_.flags + f) * kLanes + i];
+          if (v >= M::flag_values[f])
+            return fmt::format("interaction {} has flag {} = {} (the {} model has {} values)", j * kLanes + i, f, v,
+                               M::name, M::flag_values[f]);
+        }
+    return "";
+  }
+
+ private:
+  Material material_;
+  typename M::Settings settings_;
+  InteractionLayout layout_;
+};
+
+}  // namespace
+
+std::shared_ptr<const InteractionModel> make_interaction_model(const Material& material) {
+  std::shared_ptr<const InteractionModel> out;
+  InteractionModels::visit(material.model, [&](auto model) {
+    out = std::make_shared<ModelAdapter<decltype(model)>>(material);
+  });
+  if (!out)
+    throw InputError(fmt::format("material.model = {}: no such interaction model; expected one of {}", material.model,
+                                 InteractionModels::names()));
+  return out;
+}
+
+}  // namespace cdem
