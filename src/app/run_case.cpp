@@ -205,6 +205,7 @@ RunOutcome run_case(const RunRequest& o) {
   outcome.targets = c.targets;
   nlohmann::ordered_json& summary = outcome.summary;
   summary["case"] = o.file;
+  summary["interaction_model"] = c.material.model;
   if (!o.resume)  // every test's folder, also of a test this case does not run
     for (TestKind kind : {TestKind::compression, TestKind::tension, TestKind::elastic}) {
       const std::string dir = o.out_dir + "/" + to_string(kind);

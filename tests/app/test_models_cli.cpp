@@ -80,5 +80,29 @@ TEST(ModelsCli, AnUnknownModelNamesTheModelsThereAre) {
   EXPECT_NE(r.err.find("cohesive_mtl, linear_contact"), std::string::npos) << r.err;
 }
 
+// A run of the small C50 specimen with the linear contact model: no bonds, so nothing breaks and the
+// unconfined prism carries almost nothing (its friction alone holds it: tens of kPa, where the
+// paper's model with the same stiffnesses carries about 50 MPa).
+TEST(ModelsCli, RunSelectsTheModelByItsKey) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "run " + quote(example("c50_small.yaml")) +
+                                            " -o out -q --threads 1 --set material.model=linear_contact"
+                                            " --set test.type=compression --set output.curve_every_strain=1e-6");
+  ASSERT_EQ(r.status, 0) << describe(r);
+  const std::string summary = read_text(dir.path() / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"interaction_model\": \"linear_contact\""), std::string::npos) << summary.substr(0, 300);
+  const auto rows = csv_rows(read_text(dir.path() / "out" / "compression" / "curve.csv"));
+  ASSERT_GT(rows.size(), 10u);
+  ASSERT_EQ(rows[0][3], "stress_axial");
+  ASSERT_EQ(rows[0][5], "broken_links");
+  double peak = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    peak = std::max(peak, std::stod(rows[i][3]));
+    EXPECT_EQ(rows[i][5], "0") << "row " << i;
+  }
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(peak, 1e6) << "a cohesionless prism must not carry MPa";
+}
+
 }  // namespace
 }  // namespace cdem
