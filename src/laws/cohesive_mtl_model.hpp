@@ -29,7 +29,7 @@ struct CohesiveMtlModel {
   using Settings = LawSettings;
 
   template <class C, class F>
-  static void constant_fields(C& c, F&& f) {
+  static constexpr void constant_fields(C& c, F&& f) {
     f(c.normal_stiffness);
     f(c.shear_stiffness);
     f(c.rolling_stiffness);
@@ -38,7 +38,7 @@ struct CohesiveMtlModel {
     f(c.initial_distance);
   }
   template <class H, class F>
-  static void history_fields(H& h, F&& f) {
+  static constexpr void history_fields(H& h, F&& f) {
     f(h.state);  // flag 0
     f(h.failure);
     f(h.shear_force);  // value rows 0-2

@@ -39,13 +39,13 @@ struct LinearContactModel {
   };
 
   template <class C, class F>
-  static void constant_fields(C& c, F&& f) {
+  static constexpr void constant_fields(C& c, F&& f) {
     f(c.normal_stiffness);
     f(c.shear_stiffness);
     f(c.contact_distance);
   }
   template <class H, class F>
-  static void history_fields(H& h, F&& f) {
+  static constexpr void history_fields(H& h, F&& f) {
     f(h.state);
     f(h.shear_force);
     f(h.normal);

@@ -35,10 +35,10 @@ concept FlagField = std::is_enum_v<T> || std::is_same_v<T, std::uint8_t>;
 
 struct RowCounter {
   FieldCount n;
-  void operator()(const Vec3&) { n.values += 3; }
-  void operator()(const double&) { n.values += 1; }
+  constexpr void operator()(const Vec3&) { n.values += 3; }
+  constexpr void operator()(const double&) { n.values += 1; }
   template <FlagField E>
-  void operator()(const E&) {
+  constexpr void operator()(const E&) {
     n.flags += 1;
   }
 };
@@ -84,7 +84,7 @@ struct RowWriter {
 }  // namespace detail
 
 template <class Model>
-FieldCount constant_rows() {
+constexpr FieldCount constant_rows() {
   typename Model::Constants c{};
   detail::RowCounter count;
   Model::constant_fields(c, count);
@@ -92,7 +92,7 @@ FieldCount constant_rows() {
 }
 
 template <class Model>
-FieldCount history_rows() {
+constexpr FieldCount history_rows() {
   typename Model::History h{};
   detail::RowCounter count;
   Model::history_fields(h, count);

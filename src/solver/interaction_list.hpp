@@ -26,8 +26,9 @@ struct InteractionLayout {
 };
 
 template <class Model>
-InteractionLayout layout_of() {
-  const FieldCount c = constant_rows<Model>(), h = history_rows<Model>();
+constexpr InteractionLayout layout_of() {
+  constexpr FieldCount c = constant_rows<Model>(), h = history_rows<Model>();
+  static_assert(h.flags >= 1, "a history's first flag is its state");
   return {c.values, h.values, h.flags};
 }
 
@@ -75,6 +76,8 @@ struct InteractionList {
   std::uint8_t state(std::size_t k) const { return history_flags[flag_index(k)]; }
   std::uint8_t& state(std::size_t k) { return history_flags[flag_index(k)]; }
   BlockRows rows(std::size_t j);
+  template <class Model>
+  BlockRows rows(std::size_t j);  // the same, with Model's layout known to the compiler
 
   // A new interaction at the end, its constants and history zero, and its actions.
   void add_pair(std::uint32_t ia, std::uint32_t ib);
@@ -104,25 +107,30 @@ struct InteractionList {
 };
 
 // One interaction's records, defined here so that the scalar law's loop inlines them.
+// The typed accessors take Model's layout as a constant: the list's own is Model's (add<Model> and
+// the solver's checks see to it).
 template <class Model>
 typename Model::Constants InteractionList::constants(std::size_t k) const {
+  constexpr InteractionLayout L = layout_of<Model>();
   typename Model::Constants c;
-  detail::RowReader read{&constant_blocks[k / kLanes * layout.constants * kLanes], nullptr, k % kLanes};
+  detail::RowReader read{constant_blocks.data() + k / kLanes * L.constants * kLanes, nullptr, k % kLanes};
   Model::constant_fields(c, read);
   return c;
 }
 
 template <class Model>
 void InteractionList::set_constants(std::size_t k, const typename Model::Constants& c) {
-  detail::RowWriter write{&constant_blocks[k / kLanes * layout.constants * kLanes], nullptr, k % kLanes};
+  constexpr InteractionLayout L = layout_of<Model>();
+  detail::RowWriter write{constant_blocks.data() + k / kLanes * L.constants * kLanes, nullptr, k % kLanes};
   Model::constant_fields(c, write);
 }
 
 template <class Model>
 typename Model::History InteractionList::history(std::size_t k) const {
+  constexpr InteractionLayout L = layout_of<Model>();
   typename Model::History h;
   const std::size_t j = k / kLanes;
-  detail::RowReader read{&history_values[j * layout.values * kLanes], &history_flags[j * layout.flags * kLanes],
+  detail::RowReader read{history_values.data() + j * L.values * kLanes, history_flags.data() + j * L.flags * kLanes,
                          k % kLanes};
   Model::history_fields(h, read);
   return h;
@@ -130,10 +138,19 @@ typename Model::History InteractionList::history(std::size_t k) const {
 
 template <class Model>
 void InteractionList::set_history(std::size_t k, const typename Model::History& h) {
+  constexpr InteractionLayout L = layout_of<Model>();
   const std::size_t j = k / kLanes;
-  detail::RowWriter write{&history_values[j * layout.values * kLanes], &history_flags[j * layout.flags * kLanes],
+  detail::RowWriter write{history_values.data() + j * L.values * kLanes, history_flags.data() + j * L.flags * kLanes,
                           k % kLanes};
   Model::history_fields(h, write);
+}
+
+template <class Model>
+BlockRows InteractionList::rows(std::size_t j) {
+  constexpr InteractionLayout L = layout_of<Model>();
+  return {constant_blocks.data() + j * L.constants * kLanes, history_values.data() + j * L.values * kLanes,
+          history_flags.data() + j * L.flags * kLanes,   force_b.data.data() + 3 * kLanes * j,
+          torque_a.data.data() + 3 * kLanes * j,         torque_b.data.data() + 3 * kLanes * j};
 }
 
 // For each particle, the interactions it takes part in, in increasing interaction order.

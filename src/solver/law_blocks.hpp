@@ -24,7 +24,7 @@ template <class M>
 void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& p, const typename M::Settings& s,
                          double dt, LawEvents& events) {
   const std::uint32_t ia = list.a[k], ib = list.b[k];
-  const bool was_apart = list.state(k) == 0;
+  const bool was_apart = list.history_flags[k / kLanes * layout_of<M>().flags * kLanes + k % kLanes] == 0;
   if (was_apart) {  // an apart candidate: skip the law unless touching
     const double reach = p.radius[ia] + p.radius[ib];
     if (norm2(p.position[ib] - p.position[ia]) > reach * reach) {
@@ -41,7 +41,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   list.torque_a.set(k, act.torque_a);
   list.torque_b.set(k, act.torque_b);
   if (act.broke_now) (act.failure == FailureMode::tensile ? events.tensile : events.shear) += 1;
-  if (was_apart && M::is_contact(list.state(k))) ++events.created;
+  if (was_apart && M::is_contact(M::state(h))) ++events.created;
 }
 
 // The pairs of block j, for a model's eight-at-once code.
@@ -59,7 +59,7 @@ void evaluate_law_block(InteractionList& list, std::size_t j, const Particles& p
   const int n = static_cast<int>(std::min<std::size_t>(kLanes, list.size() - k0));
   unsigned scalar = (1u << n) - 1;
   if constexpr (HasLanes<M>)
-    if (n == kLanes) scalar = M::evaluate_lanes(block_pairs(list, j, p, dt), list.rows(j), s);
+    if (n == kLanes) scalar = M::evaluate_lanes(block_pairs(list, j, p, dt), list.rows<M>(j), s);
   for (int i = 0; i < n; ++i)
     if (scalar >> i & 1u) evaluate_scalar_law<M>(list, k0 + i, p, s, dt, events);
 }
