@@ -66,6 +66,17 @@ add_executable(cdem src/app/main.cpp)
 target_link_libraries(cdem PRIVATE cdem_core)
 set_target_properties(cdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Install (`cmake --install build --prefix P`): the program in P/bin; the scripts it runs (the plots
+# of `run`, `sweep` and `calibrate`) in P/share/cdem/scripts; the examples, the docs and the README
+# in P/share/cdem, so that the README's links to docs/ resolve there too.
+include(GNUInstallDirs)
+set(CDEM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/cdem)
+install(TARGETS cdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/plot_curve.py scripts/plot_elastic_fit.py DESTINATION ${CDEM_INSTALL_DATADIR}/scripts)
+install(DIRECTORY examples/ DESTINATION ${CDEM_INSTALL_DATADIR}/examples)
+install(DIRECTORY docs/ DESTINATION ${CDEM_INSTALL_DATADIR}/docs)
+install(FILES README.md DESTINATION ${CDEM_INSTALL_DATADIR})
+
 if(CDEM_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
