@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Stress-strain plot of cdem curve files (DESIGN.md "Output files": <test>/curve.csv).
+"""Stress-strain plot of cdem curve files (docs/design.md "Output files": <test>/curve.csv).
 
     /usr/bin/python3 scripts/plot_curve.py [--overlay] [--title TEXT] OUT.png CURVE.csv [LABEL] [CURVE2.csv LABEL2 ...]
 
