@@ -49,13 +49,13 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # mul_add), so that their eight-at-once instantiation rounds exactly as the scalar one.
 add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 
-# One library holds every stage; the folders under src/ are the stages (DESIGN.md).
+# One library holds every stage; the folders under src/ are the stages (docs/design.md).
 file(GLOB_RECURSE CDEM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER CDEM_SOURCES EXCLUDE REGEX "src/app/main.cpp$")
 add_library(cdem_core STATIC ${CDEM_SOURCES})
 target_include_directories(cdem_core PUBLIC src)
-# CDEM_SCRIPTS_DIR: where the built program finds its helper scripts (scripts/plot_curve.py draws
-# curve.png), so that a binary run from anywhere, or installed, still plots.
+# CDEM_SCRIPTS_DIR: the source tree's scripts (scripts/plot_curve.py draws curve.png), which a program
+# run from its build tree uses; an installed one uses its own copy (CDEM_SCRIPTS_RELATIVE below).
 target_compile_definitions(cdem_core PUBLIC CDEM_VERSION="${PROJECT_VERSION}" CDEM_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 target_link_libraries(cdem_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_link_libraries(cdem_core PRIVATE CGAL::CGAL)  # for src/packing/delaunay.cpp; brings GMP/MPFR and -frounding-math
@@ -76,6 +76,9 @@ install(PROGRAMS scripts/plot_curve.py scripts/plot_elastic_fit.py DESTINATION $
 install(DIRECTORY examples/ DESTINATION ${CDEM_INSTALL_DATADIR}/examples)
 install(DIRECTORY docs/ DESTINATION ${CDEM_INSTALL_DATADIR}/docs)
 install(FILES README.md DESTINATION ${CDEM_INSTALL_DATADIR})
+# The installed program finds its scripts relative to itself (io/plot.hpp find_scripts_dir).
+file(RELATIVE_PATH CDEM_SCRIPTS_RELATIVE "/${CMAKE_INSTALL_BINDIR}" "/${CDEM_INSTALL_DATADIR}/scripts")
+target_compile_definitions(cdem_core PUBLIC CDEM_SCRIPTS_RELATIVE="${CDEM_SCRIPTS_RELATIVE}")
 
 if(CDEM_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-// cdem calibrate CASE.yaml -o DIR: the local parameters for the case's targets (DESIGN.md "Command
+// cdem calibrate CASE.yaml -o DIR: the local parameters for the case's targets (docs/design.md "Command
 // line", "Output files"): DIR/calibration.json, DIR/calibrated.yaml, DIR/report.md,
 // DIR/elastic_fit.png, DIR/curves.png, and DIR/evaluations/ (every test, for --resume).
 #include <fmt/format.h>

@@ -16,7 +16,7 @@ void add_law_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("law", "Drive ONE interaction (two spheres) along a prescribed relative motion "
-                                            "and write DIR/law.csv (DESIGN.md \"Law file\")");
+                                            "and write DIR/law.csv (docs/design.md \"Law file\")");
   cmd->add_option("LAW.yaml", opt->file, "Law file: pair, material, path")->required();
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_common_options(*cmd, opt->common);

@@ -1,4 +1,4 @@
-// cdem run CASE.yaml -o DIR: the virtual tests of a case (DESIGN.md "Command line", "Output files").
+// cdem run CASE.yaml -o DIR: the virtual tests of a case (docs/design.md "Command line", "Output files").
 #include <fmt/format.h>
 
 #include <memory>

@@ -1,6 +1,6 @@
 // cdem sweep CASE.yaml -o DIR --vary key.path=v1,v2,... [--vary ...]: one `cdem run` per point of
 // the grid of the varied values, each into its own folder, then DIR/sweep.csv, DIR/sweep.md and one
-// overlay of the stress-strain curves per test (DESIGN.md "Command line", "Output files").
+// overlay of the stress-strain curves per test (docs/design.md "Command line", "Output files").
 #include <fmt/format.h>
 
 #include <chrono>

@@ -6,7 +6,7 @@
 
 namespace cdem {
 
-// Options every command accepts (DESIGN.md "Command line").
+// Options every command accepts (docs/design.md "Command line").
 struct CommonOptions {
   std::vector<std::string> overrides;  // --set key.path=value
   int threads = 0;                     // --threads N; 0: OpenMP's default

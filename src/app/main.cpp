@@ -1,5 +1,5 @@
 // cdem: DEM of concrete with a Moment Transfer Law. Exit status: 0 success, 1 the run failed,
-// 2 bad input (DESIGN.md "Command line").
+// 2 bad input (docs/design.md "Command line").
 #include <fmt/format.h>
 
 #include <exception>

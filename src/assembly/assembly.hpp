@@ -1,4 +1,4 @@
-// Cohesive links from a packing (MODEL.md 1.2): lambda found by bisection so that the mean
+// Cohesive links from a packing (docs/model.md 1.2): lambda found by bisection so that the mean
 // coordination number reaches its target, each link with its stress-free distance (the model
 // turns it into the link's constants), and the two platen groups at the ends of the loading axis x.
 #pragma once

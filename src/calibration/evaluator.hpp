@@ -58,7 +58,7 @@ class Evaluator {
   // peak (0.9: the peak is passed, D0.5 not reached), instead of the case's post_peak_stress_ratio.
   Evaluation run(const std::string& stage, const Material& material, TestKind kind,
                  std::optional<double> stop_after_peak = std::nullopt);
-  // The curve.csv of an evaluation (DESIGN.md's columns).
+  // The curve.csv of an evaluation (docs/design.md's columns).
   std::string curve_path(const Evaluation& e) const { return dir_ + "/" + e.key + ".curve.csv"; }
 
   const std::vector<Evaluation>& evaluations() const { return done_; }

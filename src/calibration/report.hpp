@@ -1,4 +1,4 @@
-// What `cdem calibrate` writes (DESIGN.md "Output files"): calibration.json (parameters, achieved,
+// What `cdem calibrate` writes (docs/design.md "Output files"): calibration.json (parameters, achieved,
 // targets, errors, every evaluation, wall time) and report.md (the paper's Tables 4, 5 and 6 for
 // this concrete, side by side with the targets).
 #pragma once

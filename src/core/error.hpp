@@ -1,4 +1,4 @@
-// The two ways a command fails (DESIGN.md "Exit status"): bad input (exit 2) or a failed run (exit 1).
+// The two ways a command fails (docs/design.md "Exit status"): bad input (exit 2) or a failed run (exit 1).
 #pragma once
 #include <stdexcept>
 #include <string>

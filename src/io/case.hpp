@@ -1,4 +1,4 @@
-// The case file and the law file (DESIGN.md), as plain structs with their defaults. The defaults
+// The case file and the law file (docs/design.md), as plain structs with their defaults. The defaults
 // are documented once, in README.md ("Case file"); keep both in step.
 #pragma once
 #include <array>
@@ -82,7 +82,7 @@ struct OutputConfig {
 };
 
 struct SolverConfig {
-  double local_damping = 0.2;      // Cundall lambda_d (MODEL.md 1.8, 2)
+  double local_damping = 0.2;      // Cundall lambda_d (docs/model.md 1.8, 2)
   double time_step_safety = 0.6;   // s (a fraction, no unit) of the critical step, rotation included
   double verlet_skin = 0.1;        // contact-detection skin, as a fraction of the mean radius
   double rotational_inertia_scale = 1;  // the DEs' I = (2/5) m R^2 times this: a larger rotational inertia

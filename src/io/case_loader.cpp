@@ -1,4 +1,4 @@
-// load_case: the case file of DESIGN.md "Case file", checked key by key.
+// load_case: the case file of docs/design.md "Case file", checked key by key.
 #include <algorithm>
 #include <filesystem>
 #include <string>

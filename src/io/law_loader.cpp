@@ -1,4 +1,4 @@
-// load_law_case: the law file of DESIGN.md "Law file"; repeat blocks are expanded here.
+// load_law_case: the law file of docs/design.md "Law file"; repeat blocks are expanded here.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>

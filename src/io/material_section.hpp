@@ -1,4 +1,4 @@
-// The `material:` section, the same in a case file and a law file (DESIGN.md "Case file").
+// The `material:` section, the same in a case file and a law file (docs/design.md "Case file").
 #pragma once
 #include "io/yaml_schema.hpp"
 #include "laws/material.hpp"

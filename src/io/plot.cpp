@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -70,7 +71,28 @@ ChildResult run_child(std::vector<std::string> args) {
 
 }  // namespace
 
-std::string plot_curve_script() { return std::string(CDEM_SCRIPTS_DIR) + "/plot_curve.py"; }
+std::string find_scripts_dir(const std::string& override_dir, const std::string& exe_path, const std::string& relative,
+                             const std::string& source_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto has_script = [&ec](const fs::path& dir) { return fs::is_regular_file(dir / "plot_curve.py", ec); };
+  if (!override_dir.empty()) return override_dir;  // asked for: used even when wrong, so the message names it
+  const fs::path installed = exe_path.empty() ? fs::path() : (fs::path(exe_path).parent_path() / relative).lexically_normal();
+  if (!installed.empty() && has_script(installed)) return installed.string();
+  if (has_script(source_dir)) return source_dir;
+  return installed.empty() ? source_dir : installed.string();
+}
+
+std::string plot_curve_script() {
+  static const std::string dir = [] {
+    const char* env = std::getenv("CDEM_SCRIPTS_DIR");
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
+    return find_scripts_dir(env != nullptr ? env : "", ec ? std::string() : exe.string(), CDEM_SCRIPTS_RELATIVE,
+                            CDEM_SCRIPTS_DIR);
+  }();
+  return dir + "/plot_curve.py";
+}
 
 bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments, const std::string& png,
                      std::string& message) {

@@ -1,4 +1,4 @@
-// Small generic helpers for the YAML input files (DESIGN.md "Case file", "Law file"): reading typed
+// Small generic helpers for the YAML input files (docs/design.md "Case file", "Law file"): reading typed
 // values with their line numbers, unknown-key detection with the nearest valid key suggested, and
 // the --set overrides. Every failure is an InputError naming the file (or the --set that made the
 // value), the line, the full key path and what was expected.

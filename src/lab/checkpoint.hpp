@@ -1,4 +1,4 @@
-// Checkpoints (DESIGN.md `checkpoint.*`): the resumable state of a long run, so that a resumed run
+// Checkpoints (docs/design.md `checkpoint.*`): the resumable state of a long run, so that a resumed run
 // ends with bitwise the curve of an uninterrupted one. One file holds the Simulation's snapshot and
 // the lab's own state as an opaque string; it is bound to its case by the caller's fingerprint.
 //

@@ -1,4 +1,4 @@
-// `cdem law`: drives ONE interaction along a prescribed relative motion (DESIGN.md "Law file"),
+// `cdem law`: drives ONE interaction along a prescribed relative motion (docs/design.md "Law file"),
 // kinematically (no inertia), through the same law functions the solver calls.
 #pragma once
 #include <functional>
@@ -28,7 +28,7 @@ struct LawRow {
 void drive_law(const LawCase& law, const std::function<void(const LawRow&)>& sink);
 std::vector<LawRow> drive_law(const LawCase& law);  // the rows held: for short paths
 
-// The `law.csv` text (header as DESIGN.md), and its rows one at a time.
+// The `law.csv` text (header as docs/design.md), and its rows one at a time.
 std::string law_csv_header();
 std::string law_csv_row(const LawRow& row);
 std::string law_csv(const std::vector<LawRow>& rows);

@@ -1,4 +1,4 @@
-// What the virtual lab measures on a uniaxial test along x (MODEL.md 2, rows "Strain", "D0.5"):
+// What the virtual lab measures on a uniaxial test along x (docs/model.md 2, rows "Strain", "D0.5"):
 // the specimen strain from the DE displacements, E and nu from the stress-strain curve, and the
 // peak with the post-peak ductility D0.5. Pure functions over plain data; every sum runs in index
 // order on one thread, so the figures do not depend on the thread count of the run.
@@ -32,7 +32,7 @@ struct StrainFit {
   Vec3 mean_displacement;     // u0: the displacement of the selected DEs' centroid
 };
 
-// Least-squares fit of u = u0 + G (X - Xbar) over the selected DEs (MODEL.md 2 "Strain"), with
+// Least-squares fit of u = u0 + G (X - Xbar) over the selected DEs (docs/model.md 2 "Strain"), with
 // u = position - initial_position and X the initial position. Throws RunError when fewer than 4
 // DEs, or a degenerate (coplanar) set, are selected, or when the sizes differ.
 StrainFit fit_strain(const std::vector<Vec3>& initial_position, const std::vector<Vec3>& position,
@@ -60,7 +60,7 @@ struct PeakResult {
   double stress = 0, strain = 0;
   std::optional<double> strain_at_half;  // first strain after the peak where |stress| <= 0.5 |peak|
                                          // (linear interpolation between the two samples around it)
-  std::optional<double> ductility_D05;   // strain_at_half - peak strain (MODEL.md 2 "D0.5")
+  std::optional<double> ductility_D05;   // strain_at_half - peak strain (docs/model.md 2 "D0.5")
 };
 
 // Throws RunError on an empty curve or when the sizes differ.

@@ -1,4 +1,4 @@
-// A specimen between two DE platens moving along x at opposite velocities (MODEL.md 2).
+// A specimen between two DE platens moving along x at opposite velocities (docs/model.md 2).
 #pragma once
 #include <string>
 
@@ -34,9 +34,9 @@ double strain_rate(const Case& c, const Assembly& assembly, TestKind kind);
 // with a factor 2 to spare in energy: rate = eps sqrt(12 E kinetic_ratio / (2 rho L^2)).
 double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio = 1e-3);
 
-// The solver over the assembly: DE density = concrete density / compactness (MODEL.md 2), the
+// The solver over the assembly: DE density = concrete density / compactness (docs/model.md 2), the
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
-// MODEL.md 2: a lubricated platen) or both held (test.platen_lateral: fixed).
+// docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed).
 Simulation make_uniaxial_simulation(const Assembly& assembly, const Case& c, LoadDirection direction,
                                     double strain_rate);
 

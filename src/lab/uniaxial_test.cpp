@@ -63,7 +63,7 @@ UniaxialTest::UniaxialTest(const Assembly& a, const Case& c, TestKind kind)
       initial_(a.spheres.centre) {
   const double low_face = a.box_min.x + c.specimen.platen_thickness;
   const double high_face = a.box_max.x - c.specimen.platen_thickness;
-  // MODEL.md 2: the fit leaves out about 2 mean radii near the surfaces and the platens.
+  // docs/model.md 2: the fit leaves out about 2 mean radii near the surfaces and the platens.
   interior_ = interior_particles(initial_, a.group, a.near_surface, low_face, high_face, 2 * mean_radius(a));
   for (std::uint32_t i = 0; i < a.group.size(); ++i) {
     if (a.group[i] == platen_low_x) low_platen_.push_back(i);

@@ -1,4 +1,4 @@
-// One quasi-static uniaxial virtual test (MODEL.md 2): the specimen between its two DE platens,
+// One quasi-static uniaxial virtual test (docs/model.md 2): the specimen between its two DE platens,
 // loaded along x at a constant strain rate, measured at regular strain intervals, stopped after the
 // peak or at a maximum strain. It owns its Simulation; the caller decides when to write outputs
 // and checkpoints (the hooks), so the same object serves `cdem run`, resume and the tests.
@@ -35,7 +35,7 @@ struct CurveRow {
 };
 
 struct QuasiStaticLimits {
-  double kinetic_ratio = 1e-3;        // Ek / Ee (MODEL.md 2 "Quasi-static checks")
+  double kinetic_ratio = 1e-3;        // Ek / Ee (docs/model.md 2 "Quasi-static checks")
   double reaction_difference = 0.02;  // |R_low - R_high| / mean R
   double window = 0.5;                // checked on the pre-peak rows with stress >= window x peak
 };

@@ -47,7 +47,7 @@ inline void reset_friction_history(InteractionHistory& h) {
 }
 
 // Compression and Coulomb friction about a reference distance, the law of a broken link
-// (reference D_init, MODEL.md 1.5) and of a contact (reference Ra + Rb, MODEL.md 1.6).
+// (reference D_init, docs/model.md 1.5) and of a contact (reference Ra + Rb, docs/model.md 1.6).
 // CHOICE: while the pair carries no compression its shear force and MTL state are zero, so a
 // crack that closes again starts from a fresh frictional state, as a new contact would.
 inline PairActions frictional_law(const PairKinematics& k, const PairGeometry& g, const InteractionConstants& c,
@@ -64,7 +64,7 @@ inline PairActions frictional_law(const PairKinematics& k, const PairGeometry& g
   return pair_actions(g, normal_force, h.shear_force, moment);
 }
 
-// The trial state of an intact or damaged cohesive link (MODEL.md 1.4-1.5): its normal law, the
+// The trial state of an intact or damaged cohesive link (docs/model.md 1.4-1.5): its normal law, the
 // carried shear force, and whether it fails in shear. A link that fails either way breaks.
 template <class T>
 struct CohesiveTrialOf {
@@ -101,7 +101,7 @@ inline PairActionsOf<T> cohesive_actions(const PairKinematicsOf<T>& k, const Pai
 
 // Intact or damaged cohesive link: normal law of 1.4, Mohr-Coulomb f1 of 1.5, MTL of 1.7.
 // A tensile (delta >= delta_max) or shear (f1 > 0) failure turns it into a broken link in the
-// same step, whose actions are those of the broken state with a reset MTL (MODEL.md 1.5).
+// same step, whose actions are those of the broken state with a reset MTL (docs/model.md 1.5).
 inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, const InteractionConstants& c,
                                 const LawSettings& s, InteractionHistory& h) {
   const CohesiveTrial trial = cohesive_trial(k, g, c, s, h.max_opening, h.shear_force);

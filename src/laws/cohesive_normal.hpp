@@ -1,4 +1,4 @@
-// Normal law of a cohesive link (MODEL.md 1.4; Eq. 3 f2 and Fig. 5 of the paper): linear in
+// Normal law of a cohesive link (docs/model.md 1.4; Eq. 3 f2 and Fig. 5 of the paper): linear in
 // compression, linear up to the tension cut-off, linear softening of slope -Kn/zeta, secant
 // (damage) unloading toward D_init, rupture at D_max = D_init + (1 + zeta) delta_e.
 #pragma once

@@ -9,7 +9,7 @@ namespace cdem {
 
 // Normal: 1/2 Fn (D_ref - D) on the current (secant) branch; shear: |Fs|^2 / (2 Ks); MTL: |Mr|^2 / Kr,
 // the stored energy Kr |theta_r|^2 of equal spheres, whose rolling angle is half the relative
-// rotation (MODEL.md 1.7). The MTL of unequal spheres has no potential: this is then an estimate.
+// rotation (docs/model.md 1.7). The MTL of unequal spheres has no potential: this is then an estimate.
 inline double interaction_elastic_energy(double distance, const InteractionConstants& c, const LawSettings& s,
                                          const InteractionHistory& h) {
   double normal_force = 0;
@@ -34,7 +34,7 @@ inline double interaction_elastic_energy(double distance, const InteractionConst
   return energy;
 }
 
-// The energy the normal law of a cohesive link has dissipated (MODEL.md 1.4): the work done on it up
+// The energy the normal law of a cohesive link has dissipated (docs/model.md 1.4): the work done on it up
 // to its largest opening kappa, less what its secant unloading would give back. delta_e = T Sint / Kn,
 // delta_max = (1 + zeta) delta_e:
 //   intact (kappa <= delta_e)                 0;

@@ -12,8 +12,8 @@ enum class InteractionState : std::uint8_t {
   none,     // no interaction (a contact pair that is apart)
   intact,   // cohesive link, never past the tensile peak
   damaged,  // cohesive link on the softening branch or its secant (Kn2 < Kn)
-  broken,   // former cohesive link: compression and friction only (MODEL.md 1.5)
-  contact,  // frictional contact between a never-linked pair (MODEL.md 1.6)
+  broken,   // former cohesive link: compression and friction only (docs/model.md 1.5)
+  contact,  // frictional contact between a never-linked pair (docs/model.md 1.6)
 };
 
 const char* to_string(InteractionState s);

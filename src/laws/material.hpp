@@ -1,4 +1,4 @@
-// The local parameters of the concrete model (MODEL.md 1.3-1.7), in SI units, angles in degrees.
+// The local parameters of the concrete model (docs/model.md 1.3-1.7), in SI units, angles in degrees.
 // The defaults are the paper's C50 set with the MTL (Table 5, beta_r = eta = 5).
 #pragma once
 #include <optional>
@@ -18,7 +18,7 @@ constexpr MicroMacro paper_micro_macro(bool mtl_enabled) {
   return mtl_enabled ? MicroMacro{4.4, 3.34, 4.57} : MicroMacro{4.24, 3.4524, 5.04};
 }
 
-// How the total rolling vector theta_r (and theta_p) follow the contact frame (MODEL.md Eq. 7).
+// How the total rolling vector theta_r (and theta_p) follow the contact frame (docs/model.md Eq. 7).
 enum class RollingFrame {
   carried,        // CHOICE: rotated with the frame like Fs, then projected (recommended)
   paper_literal,  // only projected, as the paper writes Eq. 7

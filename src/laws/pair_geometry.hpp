@@ -15,7 +15,7 @@ struct PairGeometryOf {
   T distance;            // D
   Vec3Of<T> normal;      // n, from a to b
   Vec3Of<T> normal_old;  // n at the previous step (n itself at the first evaluation)
-  T branch_a;            // ra = Ra + (D - Ra - Rb)/2: a's centre to the contact point (MODEL.md 1.1)
+  T branch_a;            // ra = Ra + (D - Ra - Rb)/2: a's centre to the contact point (docs/model.md 1.1)
   T branch_b;            // rb = Rb + (D - Ra - Rb)/2, so that ra + rb = D
   Vec3Of<T> spin;        // rotation of the contact frame over the step (shear.hpp frame_spin)
 };

@@ -1,4 +1,4 @@
-// Moment Transfer Law (MODEL.md 1.7; Eqs. 5-9 of Omar & Daudeville 2026): objective rolling of the
+// Moment Transfer Law (docs/model.md 1.7; Eqs. 5-9 of Omar & Daudeville 2026): objective rolling of the
 // contact point for polydisperse spheres, and an elastic-perfectly-plastic vector return mapping.
 // Templates on the number type T (double, or the lanes of core/lanes.hpp): the alternatives are
 // selected rather than branched to, so that eight links go through them at once.
@@ -35,7 +35,7 @@ struct RollingResultOf {
 };
 using RollingResult = RollingResultOf<double>;
 
-// Eqs. 8-9 as a vector return mapping (CHOICE of MODEL.md: no jump when rolling reverses through 0).
+// Eqs. 8-9 as a vector return mapping (CHOICE of docs/model.md: no jump when rolling reverses through 0).
 // rolling_angle_in_plane: theta_r_L; plastic_rolling_angle: theta_p (normal to n).
 template <class T>
 inline RollingResultOf<T> rolling_moment(const Vec3Of<T>& rolling_angle_in_plane,

@@ -1,4 +1,4 @@
-// Incremental shear force (MODEL.md 1.5), the update of YADE's ScGeom precompute/rotate:
+// Incremental shear force (docs/model.md 1.5), the update of YADE's ScGeom precompute/rotate:
 // the stored vector is carried to the new tangent plane, then the tangential increment is added.
 // The kinematic functions are templates on the number type T: double, or eight links at a time
 // (core/lanes.hpp) on the hot path of the solver.

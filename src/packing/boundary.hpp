@@ -1,4 +1,4 @@
-// Boundary treatment (MODEL.md 3, step 10). The virtual spheres (radius 100 L outside every
+// Boundary treatment (docs/model.md 3, step 10). The virtual spheres (radius 100 L outside every
 // boundary face) are the Domain's and take part in every four-contact placement. Here each real
 // sphere that crosses the boundary is pushed inward by half the excess and shrunk by as much, so
 // that it touches the boundary; spheres that fall below rmin are deleted and their places refilled

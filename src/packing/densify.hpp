@@ -1,4 +1,4 @@
-// Densification (MODEL.md 3, step 11): triangulate the sphere centres (Delaunay), take the
+// Densification (docs/model.md 3, step 11): triangulate the sphere centres (Delaunay), take the
 // voids of the Delaunay tets (tet volume less the four sphere sectors) larger than a fraction of
 // an rmin sphere, largest first, and place a sphere in each by four-contact placement (fallback:
 // grow a sphere at the void's point until it touches its nearest neighbour). Repeat.

@@ -1,7 +1,7 @@
 // The domain of the packing: the union of the mesh's tets and its boundary triangles or, when the
 // geometry stage gives one, the solid inside the true surface (a fine triangulation of the CAD
 // surfaces, geometry/cad_surface.hpp). Answers "is this point inside?", "how far is the
-// boundary?", fits a sphere inside by the push-and-shrink rule of MODEL.md 3 step 10, and gives
+// boundary?", fits a sphere inside by the push-and-shrink rule of docs/model.md 3 step 10, and gives
 // the virtual boundary spheres (radius 100 L, one outside every boundary face of the tet mesh,
 // tangent to it at its centroid; with a true surface, to the plane parallel to the face through
 // the true surface's point nearest that centroid: the push-and-shrink corrects what a plane misses

@@ -1,4 +1,4 @@
-// The orchestration of MODEL.md 3: radii (step 2), mesh spheres (3-5), trial points on faces and in
+// The orchestration of docs/model.md 3: radii (step 2), mesh spheres (3-5), trial points on faces and in
 // tets (7-9) placed by four contacts (6), boundary (10) and densification (11).
 #include "packing/jerier.hpp"
 

@@ -1,4 +1,4 @@
-// The Jerier tetrahedral-mesh sphere packing (MODEL.md 3; Jerier et al. 2009, Granular Matter 11:43):
+// The Jerier tetrahedral-mesh sphere packing (docs/model.md 3; Jerier et al. 2009, Granular Matter 11:43):
 // spheres on the nodes and edges of a tet mesh, then spheres tangent to four neighbours at trial
 // points on the faces and in the tets, a boundary treatment with virtual spheres, and Delaunay
 // densification. Deterministic: the same mesh, options and seed give the same packing, bit for bit
@@ -9,7 +9,7 @@
 // the same tolerance or, given the true surface of a curved specimen (geometry/mesher.hpp), every
 // centre and every sphere inside that surface up to the same tolerance.
 //
-// Readings of MODEL.md 3 (each is documented where it is implemented):
+// Readings of docs/model.md 3 (each is documented where it is implemented):
 //  - The virtual spheres (radius 100 L, tangent to each boundary face at its centroid; given a
 //    true surface, to the plane parallel to the face through the surface's point nearest that
 //    centroid) take part in every four-contact placement (steps 7-11), one per boundary plane near

@@ -1,4 +1,4 @@
-// What the packing needs to know about a tet mesh (MODEL.md 3, step 1), gathered once: unique
+// What the packing needs to know about a tet mesh (docs/model.md 3, step 1), gathered once: unique
 // edges and faces, the boundary faces oriented outward, the shortest edge at each node, the mean
 // edge length L and the volume. All but the face list come from the geometry stage's topology.
 #pragma once

@@ -1,4 +1,4 @@
-// The spheres that come straight from the mesh (MODEL.md 3, steps 3-5): one on every node, one on
+// The spheres that come straight from the mesh (docs/model.md 3, steps 3-5): one on every node, one on
 // every edge midpoint, then the removal of their overlaps.
 #pragma once
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Four-contact placement (MODEL.md 3, step 6): at a trial point, find a sphere tangent to four
+// Four-contact placement (docs/model.md 3, step 6): at a trial point, find a sphere tangent to four
 // neighbours (real spheres, or virtual boundary spheres, which come first) and keep the first
 // one that passes the acceptance rules.
 #pragma once

@@ -1,4 +1,4 @@
-// The spheres externally tangent to four given spheres (MODEL.md 3, step 6).
+// The spheres externally tangent to four given spheres (docs/model.md 3, step 6).
 //
 // With p = c - c_k relative to a reference sphere k, |c - c_i| = r + r_i for all four spheres.
 // Subtracting sphere k's squared equation from the others gives a 3x3 linear system in p whose

@@ -1,4 +1,4 @@
-// Geometry of the voids between spheres (MODEL.md 3, step 11), and the solid fraction inside a
+// Geometry of the voids between spheres (docs/model.md 3, step 11), and the solid fraction inside a
 // probe sphere. Pure functions.
 #pragma once
 #include <array>

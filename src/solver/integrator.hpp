@@ -1,4 +1,4 @@
-// Explicit leapfrog for rigid spheres with Cundall local damping (MODEL.md 1.8).
+// Explicit leapfrog for rigid spheres with Cundall local damping (docs/model.md 1.8).
 #pragma once
 #include <vector>
 

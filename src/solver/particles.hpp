@@ -27,7 +27,7 @@ struct Particles {
   void add(const Vec3& centre, double r, double rho, std::uint8_t group_id = 0);
 };
 
-// A group of particles whose velocity is prescribed (MODEL.md 1.8; the platens of the lab).
+// A group of particles whose velocity is prescribed (docs/model.md 1.8; the platens of the lab).
 struct VelocityGroup {
   Vec3 velocity;                        // the full-rate velocity, m/s
   bool prescribe[3] = {true, true, true};  // which translation components are imposed

@@ -21,7 +21,7 @@ struct SolverOptions {
   double local_damping = 0.2;      // Cundall lambda_d
   double time_step_safety = 0.6;   // s in dt = s dt_crit
   double verlet_skin = 5e-4;       // m; candidates within Ra + Rb + skin are checked every step
-  bool detect_contacts = true;     // create contacts between never-linked pairs (MODEL.md 1.2)
+  bool detect_contacts = true;     // create contacts between never-linked pairs (docs/model.md 1.2)
   double max_relative_travel = 0.05;  // a particle moving more than this fraction of its radius in
                                       // one step means the scheme is unstable
   int time_step_refresh = 1000;    // steps between two time-step recomputations (also on new contacts)

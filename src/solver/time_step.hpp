@@ -1,5 +1,5 @@
 // Critical time step of the explicit scheme from translational AND rotational stiffness
-// (MODEL.md 1.8, as YADE's GlobalStiffnessTimeStepper).
+// (docs/model.md 1.8, as YADE's GlobalStiffnessTimeStepper).
 #pragma once
 #include "solver/interaction_list.hpp"
 #include "solver/interaction_model.hpp"

@@ -1,4 +1,4 @@
-// End-to-end tests of the command line (DESIGN.md "Command line", "Law file"): the binary is run in
+// End-to-end tests of the command line (docs/design.md "Command line", "Law file"): the binary is run in
 // a temporary folder and its exit status, messages and law.csv are checked. The examples under
 // examples/ are part of the contract: every law_*.yaml must run and reach the states it describes.
 #include <sys/wait.h>
@@ -105,7 +105,7 @@ TEST(Cli, NoCommandIsBadInput) {
   EXPECT_EQ(r.status, 2) << describe(r);
 }
 
-// Every example runs and writes law.csv: the header of DESIGN.md, row 0 plus one row per step,
+// Every example runs and writes law.csv: the header of docs/design.md, row 0 plus one row per step,
 // 19 fields per row, and only the five states.
 TEST(Cli, EveryLawExampleWritesLawCsv) {
   const std::vector<fs::path> files = law_examples();
@@ -270,16 +270,31 @@ TEST(Cli, ThreadCountDoesNotChangeLawCsv) {
   }
 }
 
-// The peer workload needs the packing in shared/peers beside the repository (CI provides it).
+// The bench packs the reference prism itself: about 8 600-9 000 DEs (docs/model.md 3) with about
+// 5.2 links per DE (Z = 12 over the interior, 10.4 over all).
 TEST(Cli, BenchPrintsOneJsonLine) {
-  const fs::path packing = fs::path(CDEM_SOURCE_DIR) / ".." / "shared" / "peers" / "packing_8600.csv";
-  if (!fs::exists(packing)) GTEST_SKIP() << packing << " is absent";
   TempDir dir;
   const CliRun r = run_cdem(dir.path(), "bench " + quote(example("bench_8600.yaml")) + " --steps 3 --warmup 0 --threads 2");
   ASSERT_EQ(r.status, 0) << describe(r);
-  EXPECT_CONTAINS(r.out, "\"particles\":8600");
   EXPECT_CONTAINS(r.out, "\"steps\":3");
   EXPECT_CONTAINS(r.out, "\"threads\":2");
+  const auto number = [&](const std::string& key) {
+    const std::size_t at = r.out.find("\"" + key + "\":");
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 3));
+  };
+  const double particles = number("particles"), links = number("links");
+  EXPECT_GE(particles, 8000);
+  EXPECT_LE(particles, 10000);
+  EXPECT_NEAR(links / particles, 5.2, 0.3);
+}
+
+// The peer comparison case needs the peer packing; without it the program names the key to set.
+TEST(Cli, BenchOnThePeerPackingNamesTheFileItNeeds) {
+  TempDir dir;
+  const CliRun r = run_cdem(dir.path(), "bench " + quote(example("bench_peer_packing.yaml")) +
+                                            " --steps 1 --warmup 0 --set specimen.file=absent.csv");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_CONTAINS(r.err, "absent.csv");
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ TEST(CliPack, ParaViewFileReadsBackWithVtk) {
   EXPECT_EQ(max_group, 2.0);  // both platens present
 }
 
-// The seed draws the radii of the edge spheres that exceed rmax (MODEL.md 3 step 4), which the
+// The seed draws the radii of the edge spheres that exceed rmax (docs/model.md 3 step 4), which the
 // unstructured mesh's long edges have; the structured grid's edges have none, so there the seed
 // leaves the packing as it is.
 TEST(CliPack, SameSeedSameBytesOtherSeedOtherPacking) {

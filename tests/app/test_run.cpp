@@ -1,4 +1,4 @@
-// `cdem run` end to end on a tiny specimen: the output files of DESIGN.md (read back with real
+// `cdem run` end to end on a tiny specimen: the output files of docs/design.md (read back with real
 // readers), a run stopped and resumed from its checkpoint ending with the same curve, bad input.
 #include <gtest/gtest.h>
 

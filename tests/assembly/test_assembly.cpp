@@ -209,7 +209,7 @@ TEST(Assembly, RefusesCoincidentCentresNamingThem) {
   }
 }
 
-// lambda >= 1 (MODEL.md 1.2): in a packing whose spheres overlap, every overlapping pair is linked
+// lambda >= 1 (docs/model.md 1.2): in a packing whose spheres overlap, every overlapping pair is linked
 // even when that exceeds the target coordination.
 TEST(Assembly, LambdaIsNeverBelowOne) {
   const SpherePacking dense = testing::fcc_packing(3, 3, 3, 0.02, 0.0085, 0.0095, 0.02, 4);

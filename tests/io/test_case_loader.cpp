@@ -1,4 +1,4 @@
-// load_case (DESIGN.md "Case file"): defaults, values, checks with file:line:key messages, --set.
+// load_case (docs/design.md "Case file"): defaults, values, checks with file:line:key messages, --set.
 #include <filesystem>
 #include <string>
 #include <vector>

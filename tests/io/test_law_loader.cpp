@@ -1,4 +1,4 @@
-// load_law_case (DESIGN.md "Law file"): the pair, the shared material section, the path with its
+// load_law_case (docs/design.md "Law file"): the pair, the shared material section, the path with its
 // repeat blocks expanded in order, and the file:line:key messages.
 #include <string>
 #include <vector>

@@ -64,5 +64,21 @@ TEST(Plot, AMissingOrMalformedCurveGivesAMessage) {
   EXPECT_FALSE(std::filesystem::exists(png));
 }
 
+// An installed program (P/bin/cdem) finds P/share/cdem/scripts; a program in its build tree, whose
+// relative folder holds no script, the source tree's; an override wins.
+TEST(Plot, TheScriptsAreFoundBesideTheProgramThenInTheSourceTree) {
+  TempDir dir;
+  dir.write("prefix/share/cdem/scripts/plot_curve.py", "#\n");
+  dir.write("source/scripts/plot_curve.py", "#\n");
+  const std::string base = dir.path().string(), prefix = base + "/prefix", source = base + "/source/scripts";
+  const std::string rel = "../share/cdem/scripts";
+  EXPECT_EQ(find_scripts_dir("", prefix + "/bin/cdem", rel, source), prefix + "/share/cdem/scripts");
+  EXPECT_EQ(find_scripts_dir("", base + "/build/cdem", rel, source), source);
+  EXPECT_EQ(find_scripts_dir("/elsewhere", prefix + "/bin/cdem", rel, source), "/elsewhere");
+  // Neither holds it: the installed place, for the message to name.
+  EXPECT_EQ(find_scripts_dir("", base + "/other/bin/cdem", rel, base + "/none"),
+            base + "/other/share/cdem/scripts");
+}
+
 }  // namespace
 }  // namespace cdem

@@ -1,4 +1,4 @@
-// The lab's measurements (MODEL.md 2 "Strain", "D0.5"): the least-squares strain of the DE
+// The lab's measurements (docs/model.md 2 "Strain", "D0.5"): the least-squares strain of the DE
 // displacements, E and nu from the linear part of a curve, the peak and D0.5.
 #include <algorithm>
 #include <array>

@@ -20,14 +20,14 @@ double tolerance(const Assembly& a) {
   return 1e-4 * r_min;
 }
 
-// The fabric tensor's eigenvalues within 5 % of 1/3 (the issue "Specimens").
+// The fabric tensor's eigenvalues within 5 % of 1/3: an isotropic packing (docs/model.md 3).
 void expect_isotropic(const Assembly& a) {
   for (double e : fabric_eigenvalues(a)) EXPECT_NEAR(e, 1.0 / 3, 0.05 / 3);
 }
 
 // The defaults are the paper's reference specimen (section 3.1): the 0.45 x 0.20 x 0.20 m box, 4 tets
 // per width, about 8 630 DEs of mean radius 0.6 cm, radius ratio 3, compactness 0.60, Z = 12.
-TEST(LabSpecimen, ReferenceBoxHasTheIssuesFigures) {
+TEST(LabSpecimen, ReferenceBoxHasThePapersFigures) {
   const Case c;
   const Assembly a = build_specimen(c).assembly;
   EXPECT_GE(a.spheres.size(), 7500u);  // 8 952 measured

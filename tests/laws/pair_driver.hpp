@@ -15,7 +15,7 @@
 
 namespace cdem::lawtest {
 
-// The "equal 6 mm spheres" of MODEL.md 1.8 are spheres of RADIUS 6 mm (see test_stiffness.cpp).
+// The "equal 6 mm spheres" of docs/model.md 1.8 are spheres of RADIUS 6 mm (see test_stiffness.cpp).
 constexpr double kRadius = 6e-3;
 // A packing gap: a link is stress-free at D_init = Ra + Rb + gap, not at Ra + Rb (pitfall 3).
 constexpr double kGap = 0.2e-3;

@@ -1,4 +1,4 @@
-// Normal law of a cohesive link (MODEL.md 1.4), driven on two equal C50 spheres with a packing
+// Normal law of a cohesive link (docs/model.md 1.4), driven on two equal C50 spheres with a packing
 // gap: tri-linear tension path, secant unloading and reloading, stiff compression after damage,
 // tensile rupture. delta = D - D_init is read from the driver's positions, so the expected
 // values carry no error of their own beyond the rounding of D (about 1e-18 m).
@@ -22,7 +22,7 @@ class NormalLaw : public ::testing::Test {
   double dmax = p.rupture_opening();   // (1 + zeta) delta_e
   double h = de / 50;                  // opening increment per step
 
-  // MODEL.md 1.4 monotonic envelope: -Kn delta up to delta_e, then -(Kn/zeta)(delta_max - delta).
+  // docs/model.md 1.4 monotonic envelope: -Kn delta up to delta_e, then -(Kn/zeta)(delta_max - delta).
   double envelope(double delta) const { return delta <= de ? -kn * delta : -(kn / zeta) * (dmax - delta); }
   // 1e-9 relative, with a floor of 1e-12 of the peak for the values that pass through zero.
   double tol(double expected) const { return 1e-9 * std::abs(expected) + 1e-12 * fp; }
@@ -106,7 +106,7 @@ TEST_F(NormalLaw, SofteningUnloadsOnTheSecantAndReloadsToTheEnvelope) {
   ASSERT_EQ(p.history.state, InteractionState::damaged);
   const double kappa = p.opening();
   EXPECT_DOUBLE_EQ(p.history.max_opening, kappa);
-  const double kn2 = (kn / zeta) * (dmax - kappa) / kappa;  // MODEL.md 1.4 secant
+  const double kn2 = (kn / zeta) * (dmax - kappa) / kappa;  // docs/model.md 1.4 secant
   ASSERT_LT(kn2, 0.2 * kn);
   EXPECT_NEAR(cohesive_damage(kappa, kn, fp, zeta), 1 - kn2 / kn, 1e-12);
 
@@ -187,7 +187,7 @@ TEST_F(NormalLaw, RuptureLeavesABrokenLinkWithNoTension) {
       EXPECT_EQ(norm(p.actions.force_b), 0.0) << k;
     }
   }
-  // A closed crack carries compression with Kn about D_init (MODEL.md 1.5).
+  // A closed crack carries compression with Kn about D_init (docs/model.md 1.5).
   ASSERT_LT(p.opening(), 0.0);
   EXPECT_NEAR(p.actions.normal_force, -kn * p.opening(), 1e-9 * kn * -p.opening());
   open(2 * dmax);

@@ -1,4 +1,4 @@
-// Contact law between never-linked spheres (MODEL.md 1.2 and 1.6): created when D <= Ra + Rb,
+// Contact law between never-linked spheres (docs/model.md 1.2 and 1.6): created when D <= Ra + Rb,
 // no tension, deleted (state none) as soon as D > Ra + Rb, Coulomb friction with Phi_c and no
 // failure. Phi_c = 20 deg and Phi_i = 30 deg, so that the cap shows which angle is used.
 #include <gtest/gtest.h>

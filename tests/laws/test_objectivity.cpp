@@ -1,4 +1,4 @@
-// Objectivity of the whole law (MODEL.md 1.5 and 1.7): a pair loaded in compression, shear and
+// Objectivity of the whole law (docs/model.md 1.5 and 1.7): a pair loaded in compression, shear and
 // rolling (past the rolling yield, then partly unloaded, so that theta_p != 0) is moved rigidly.
 // Unequal radii (6 and 4 mm), because the sign of the (ra - rb)(n - n') term of Eq. 5 only shows
 // there. A rigid motion must change neither Fn, |Fs| nor |M|, and the vectors must turn with
@@ -74,7 +74,7 @@ TEST(ObjectivityLaw, RigidTranslationChangesNothing) {
 //  * shear: positions at t with mid-step velocities leave dUs = (D/2) dth^2 (k.n) k_perp per step
 //    (zero when k is normal to n), so Fs drifts by Ks (D/2) dth^2 |k.n| |k_perp| per step;
 //  * rolling (Eq. 5): dUr = -1/2 (ra - rb)(1 - cos dth) k x (k x n): |dtheta_r| <= (|ra - rb| / 4 rbar)
-//    |k_perp| dth^2 per step (MODEL.md: "a rigid rotation gives |dUr| = O(dtheta^2)").
+//    |k_perp| dth^2 per step (docs/model.md: "a rigid rotation gives |dUr| = O(dtheta^2)").
 // The geometric terms get a 25 % margin, rounding 1e-9. With the wrong sign on (ra - rb)(n - n'),
 // a missing twist or a missing n_old x n_new term the errors would be 10 to 1e4 times the bound.
 struct RotationCheck {

@@ -1,4 +1,4 @@
-// Moment Transfer Law (MODEL.md 1.7, Eqs. 5-12) on a C50 link of equal spheres, n = +x. Spinning
+// Moment Transfer Law (docs/model.md 1.7, Eqs. 5-12) on a C50 link of equal spheres, n = +x. Spinning
 // a about z by dtheta rolls the contact point by dtheta_r = dtheta/2 about z (Eq. 6 for equal
 // radii), so the moment-angle curve can be driven exactly.
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ TEST(RollingMtl, SpinningOneSphereGivesHalfTheRelativeRotation) {
 }
 
 TEST(RollingMtl, MomentResistsRolling) {
-  // Fix B, rotate A about t = z (perpendicular to n = x): Ta . t < 0 (MODEL.md 1.7 unit test).
+  // Fix B, rotate A about t = z (perpendicular to n = x): Ta . t < 0 (docs/model.md 1.7 unit test).
   for (double ks_factor : {1.0, 0.0}) {  // Ks = 0 isolates the MTL from the shear-force torque
     PairDriver p = cohesive_pair(kRadius, kRadius);
     p.constants.shear_stiffness *= ks_factor;
@@ -163,7 +163,7 @@ TEST(RollingMtl, ContactsCarryTheMtl) {
 }
 
 TEST(RollingMtl, UnequalRadiiSlidingAlsoRolls) {
-  // MODEL.md 1.7: for ra != rb the (ra - rb)(n - n') term makes pure sliding roll the contact
+  // docs/model.md 1.7: for ra != rb the (ra - rb)(n - n') term makes pure sliding roll the contact
   // point. b orbits a without spinning; with equal radii that is no rolling at all.
   PairDriver unequal = cohesive_pair(kRadius, 0.5 * kRadius);
   PairDriver equal = cohesive_pair(kRadius, kRadius);

@@ -1,4 +1,4 @@
-// Shear law and Mohr-Coulomb failure of a cohesive link (MODEL.md 1.5). The link is first brought
+// Shear law and Mohr-Coulomb failure of a cohesive link (docs/model.md 1.5). The link is first brought
 // to a held opening or closure (fixed Fn, including tension), then b slides around a on a circle
 // of radius D, so the distance and Fn stay fixed while the tangential displacement grows by
 // D dphi per step. Phi_c (20 deg) differs from Phi_i (30 deg) so that the two cannot be confused.
@@ -145,7 +145,7 @@ TEST(ShearLaw, BrokenLinkSlidesAtCoulombWithPhiCUnderCompression) {
 }
 
 TEST(ShearLaw, ShearBreakResetsTheMtl) {
-  // MODEL.md 1.5: the broken link keeps the MTL while Fn > 0, "with its state reset at the break".
+  // docs/model.md 1.5: the broken link keeps the MTL while Fn > 0, "with its state reset at the break".
   PairDriver p = held_link(-2 * held_link(0).peak_opening());
   const double kr = p.constants.rolling_stiffness, theta = 0.5 * p.yield_rolling_angle();
   p.step({}, {0, 0, 2 * theta}, {});  // elastic rolling theta_r = theta about z
@@ -173,7 +173,7 @@ TEST(ShearLaw, BrokenLinkInTensionCarriesNothing) {
 TEST(ShearLaw, SpinOfEitherSphereShearsTheContactPoint) {
   // n = +x. A spinning by +theta about z moves a's contact point by +ra theta along y, so the
   // relative displacement of b is -ra theta y and Fs on b = +Ks ra theta y; b spinning by +theta
-  // moves b's contact point by -rb theta y: the same Fs. ra = rb = D/2 (half-gap rule, MODEL.md 1.1).
+  // moves b's contact point by -rb theta y: the same Fs. ra = rb = D/2 (half-gap rule, docs/model.md 1.1).
   PairDriver p = cohesive_pair(kRadius, kRadius);
   const double ks = p.constants.shear_stiffness, half = 0.5 * p.distance(), theta = 1e-6;
   p.step({}, {0, 0, theta}, {});

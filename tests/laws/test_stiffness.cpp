@@ -1,4 +1,4 @@
-// Interaction constants (MODEL.md 1.3 and 1.7, Eqs. 2 and 10-12) and the per-material settings.
+// Interaction constants (docs/model.md 1.3 and 1.7, Eqs. 2 and 10-12) and the per-material settings.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,7 +89,7 @@ TEST(StiffnessEq2, RollingStiffnessAndPlasticMomentFollowEqs11And12) {
 }
 
 TEST(StiffnessEq2, OrdersOfMagnitudeOfModelSection18) {
-  // MODEL.md 1.8 quotes, for C50 with the MTL and "equal 6 mm spheres": Kn ~ 3.2e8 N/m,
+  // docs/model.md 1.8 quotes, for C50 with the MTL and "equal 6 mm spheres": Kn ~ 3.2e8 N/m,
   // Ks/Kn = 0.10, Kr ~ 1.2e4 N.m/rad, Mplas ~ 3.1 N.m, yield angle ~ 2.6e-4 rad, delta_e ~ 1.3 um,
   // delta_max ~ 18 um. Findings:
   //  * "6 mm" is the RADIUS. A 6 mm diameter (R = 3 mm) gives Kn 1.7e8, Kr 1.6e3 and Mplas 0.39.

@@ -1,4 +1,4 @@
-// Four-contact placement (MODEL.md 3, step 6): the combinations, the neighbour order (virtual
+// Four-contact placement (docs/model.md 3, step 6): the combinations, the neighbour order (virtual
 // boundary spheres first), and each acceptance rule on configurations with known answers.
 #include <cmath>
 

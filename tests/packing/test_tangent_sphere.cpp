@@ -1,4 +1,4 @@
-// The sphere tangent to four spheres (MODEL.md 3, step 6) on cases with known answers, on random
+// The sphere tangent to four spheres (docs/model.md 3, step 6) on cases with known answers, on random
 // cases checked by distances, and with a huge "virtual" sphere standing for a plane.
 #include <cmath>
 #include <random>

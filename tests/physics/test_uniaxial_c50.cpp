@@ -139,7 +139,7 @@ TEST(UniaxialPhysics, HalvingTheStrainRateChangesTheStrengthByLessThanTwoPercent
 }
 
 TEST(UniaxialPhysics, FixedPlatensRaiseTheCompressiveStrength) {
-  // Lateral restraint at the ends confines the specimen (MODEL.md 2 "Platens").
+  // Lateral restraint at the ends confines the specimen (docs/model.md 2 "Platens").
   const LabRun& free = run(TestKind::compression);
   const LabRun& fixed = run(TestKind::compression, {"test.platen_lateral=fixed"});
   EXPECT_GT(fixed.result.peak_stress, 1.02 * free.result.peak_stress);

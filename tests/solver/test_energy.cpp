@@ -83,7 +83,7 @@ bool all_intact(const Simulation& sim) {
   return true;
 }
 
-// Equal spheres: the MTL stores Kr |theta_r|^2 (MODEL.md 1.7), so the whole cluster is conservative.
+// Equal spheres: the MTL stores Kr |theta_r|^2 (docs/model.md 1.7), so the whole cluster is conservative.
 TEST(SolverEnergy, EqualSphereClusterWithMtlConservesEnergy) {
   Simulation sim = bonded_cluster(0.006, 0.006, true, 0.02);
   EXPECT_LT(max_energy_drift(sim, 100000), 1e-3);

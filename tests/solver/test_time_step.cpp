@@ -1,4 +1,4 @@
-// The critical time step of MODEL.md 1.8: the automatic step is stable, twice it is not, and the
+// The critical time step of docs/model.md 1.8: the automatic step is stable, twice it is not, and the
 // run says so.
 #include <gtest/gtest.h>
 

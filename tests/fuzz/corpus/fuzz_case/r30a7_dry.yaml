@@ -20,7 +20,7 @@ material:
   tension_cutoff: 2.3e6  # T, Pa
   cohesion: 4.5e6  # C0, Pa
   softening: 6  # zeta
-  friction_angle_cohesive: 30  # MODEL.md 2: not given by the paper
+  friction_angle_cohesive: 30  # docs/model.md 2: not given by the paper
   friction_angle_contact: 30
   mtl: {enabled: true, beta_r: 5, eta: 5}
 test:

@@ -1,4 +1,4 @@
-# A frictional contact between two never-linked spheres (MODEL.md 1.6, with the MTL): start
+# A frictional contact between two never-linked spheres (docs/model.md 1.6, with the MTL): start
 # 1 um apart (state none), approach into a 2 um overlap (contact), slide until Coulomb friction
 # caps the shear force, roll a past the plastic moment, then separate (none, all actions zero).
 #   build/cdem law examples/law_contact.yaml -o out/law/law_contact
@@ -6,7 +6,7 @@
 # gives Fn = 357 N, friction cap Fn tan(30 deg) = 206 N (slip after ~11.5 um);
 # Kr = 3016 N.m/rad, Mplas = 0.917 N.m.
 pair: {radius_a: 0.006, radius_b: 0.004, gap: 1.0e-6, link: contact}
-material:                      # C50 with the MTL (MODEL.md 2, Table 5); micro_macro: the MTL defaults
+material:                      # C50 with the MTL (docs/model.md 4, Table 5); micro_macro: the MTL defaults
   young_modulus: 30e9
   poisson_ratio: 0.2
   tension_cutoff: 3.65e6          # T

@@ -1,11 +1,11 @@
 # Cohesive link opened a little (half the peak elongation, below the tensile strength), then slid
-# to shear failure: tension lowers the Mohr-Coulomb strength (MODEL.md 1.5). Once broken the
+# to shear failure: tension lowers the Mohr-Coulomb strength (docs/model.md 1.5). Once broken the
 # crack is open, so the pair carries nothing.
 #   build/cdem law examples/law_shear_tension.yaml -o out/law/law_shear_tension
 # opening 0.5 um gives Fn = -87.6 N, strength Sint C0 + Fn tan(Phi_i) = 703.7 - 50.6 = 653 N,
 # reached after ~37 um of sliding (Ks = 1.752e7 N/m).
 pair: {radius_a: 0.006, radius_b: 0.004, gap: 2.0e-4, link: cohesive}
-material:                      # C50 with the MTL (MODEL.md 2, Table 5); micro_macro: the MTL defaults
+material:                      # C50 with the MTL (docs/model.md 4, Table 5); micro_macro: the MTL defaults
   young_modulus: 30e9
   poisson_ratio: 0.2
   tension_cutoff: 3.65e6          # T

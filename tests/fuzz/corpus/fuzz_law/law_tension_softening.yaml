@@ -1,4 +1,4 @@
-# Cohesive link under pure normal motion (MODEL.md 1.4): open to the tensile peak, into softening,
+# Cohesive link under pure normal motion (docs/model.md 1.4): open to the tensile peak, into softening,
 # unload on the secant to zero force, close into compression (Kn restored), reopen to rupture.
 #   build/cdem law examples/law_tension_softening.yaml -o out/law/law_tension_softening
 # Ra = 6 mm, Rb = 4 mm, D_init = 10.2 mm, so Sint = pi (4 mm)^2 = 5.0265e-5 m^2,
@@ -6,7 +6,7 @@
 # delta_max = (1 + zeta) delta_e = 14.66 um. The first segment ends exactly at delta_e, so the
 # largest tension in law.csv is T Sint.
 pair: {radius_a: 0.006, radius_b: 0.004, gap: 2.0e-4, link: cohesive}
-material:                      # C50 with the MTL (MODEL.md 2, Table 5); micro_macro: the MTL defaults
+material:                      # C50 with the MTL (docs/model.md 4, Table 5); micro_macro: the MTL defaults
   young_modulus: 30e9
   poisson_ratio: 0.2
   tension_cutoff: 3.65e6          # T

@@ -3,7 +3,7 @@
 # every force and moment stays zero and the link stays intact.
 #   build/cdem law examples/law_twist.yaml -o out/law/law_twist
 pair: {radius_a: 0.006, radius_b: 0.004, gap: 2.0e-4, link: cohesive}
-material:                      # C50 with the MTL (MODEL.md 2, Table 5); micro_macro: the MTL defaults
+material:                      # C50 with the MTL (docs/model.md 4, Table 5); micro_macro: the MTL defaults
   young_modulus: 30e9
   poisson_ratio: 0.2
   tension_cutoff: 3.65e6          # T
