@@ -256,18 +256,61 @@ TEST(Cli, SetOverridesAValue) {
   EXPECT_EQ(read_law_csv(dir.path() / "b" / "law.csv").state_sequence().back(), "damaged");
 }
 
-TEST(Cli, ThreadCountDoesNotChangeLawCsv) {
+// `cdem law` drives one pair on one thread (no OpenMP loop runs), so a thread-count comparison tested
+// nothing. Instead: two runs write the same bytes (nothing in law.csv depends on the clock, the
+// environment or uninitialised memory), and the rows of law_tension_softening.yaml hold the values of
+// MODEL.md 1.3-1.4 computed here from the paper's formulas, with the file's E, nu, T, zeta and the
+// paper's MTL coefficients (Table 4 caption), not with the program's stiffness code.
+TEST(Cli, LawCsvIsRepeatableAndHoldsTheCohesiveNormalLawOfEq2) {
   TempDir dir;
-  for (const fs::path& file : law_examples()) {
-    SCOPED_TRACE(file.string());
-    const CliRun one = run_cdem(dir.path(), "law " + quote(file.string()) + " -o t1 --threads 1");
-    const CliRun two = run_cdem(dir.path(), "law " + quote(file.string()) + " -o t2 --threads 2");
-    ASSERT_EQ(one.status, 0) << describe(one);
-    ASSERT_EQ(two.status, 0) << describe(two);
-    const std::string a = read_text(dir.path() / "t1" / "law.csv"), b = read_text(dir.path() / "t2" / "law.csv");
-    EXPECT_FALSE(a.empty());
-    EXPECT_TRUE(a == b) << "law.csv differs between --threads 1 and --threads 2";
-  }
+  const std::string file = example("law_tension_softening.yaml");
+  const CliRun one = run_cdem(dir.path(), "law " + quote(file) + " -o r1");
+  const CliRun two = run_cdem(dir.path(), "law " + quote(file) + " -o r2");
+  ASSERT_EQ(one.status, 0) << describe(one);
+  ASSERT_EQ(two.status, 0) << describe(two);
+  const std::string a = read_text(dir.path() / "r1" / "law.csv"), b = read_text(dir.path() / "r2" / "law.csv");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "two runs of the same law file wrote different law.csv";
+
+  const LawCase law = load_law_case(file);
+  const Material& m = law.material;
+  ASSERT_EQ(law.link, "cohesive");
+  // Eq. 2 with the MTL's alpha, beta, gamma: Kn = (E Sint / D_init) (1 + a) / (b (1 + nu) + g (1 - a nu)).
+  const double alpha = 4.4, beta = 3.34, gamma = 4.57, nu = m.poisson_ratio;
+  const double r = std::min(law.radius_a, law.radius_b), sint = std::numbers::pi * r * r;
+  const double d_init = law.radius_a + law.radius_b + law.gap;
+  const double kn = m.young_modulus * sint / d_init * (1 + alpha) / (beta * (1 + nu) + gamma * (1 - alpha * nu));
+  EXPECT_NEAR(kn, 1.7521e8, 1e-4 * 1.7521e8);  // the file's own comment, worked by hand
+  const double zeta = m.softening, d_e = m.tension_cutoff * sint / kn, d_max = (1 + zeta) * d_e;
+
+  const LawCsv csv = read_law_csv(dir.path() / "r1" / "law.csv");
+  ASSERT_EQ(csv.rows.size(), 3201u);  // 200 + 400 + 400 + 200 + 2000 steps and row 0
+  constexpr int ux = 1;
+  auto expect_fn = [&](std::size_t row, double expected, const char* what) {
+    const double got = csv.number(row, LawCsv::fn);
+    EXPECT_NEAR(got, expected, 1e-9 * std::abs(expected)) << "row " << row << " (" << what << "): delta "
+                                                            << csv.number(row, ux);
+  };
+  // Row 100, halfway to the peak: elastic, Fn = -Kn delta (tension negative).
+  expect_fn(100, -kn * csv.number(100, ux), "elastic opening");
+  EXPECT_EQ(csv.rows[100][LawCsv::state], "intact");
+  // Row 400, softening on the envelope Fn = -(Kn / zeta)(delta_max - delta).
+  const double soft = csv.number(400, ux);
+  ASSERT_GT(soft, d_e);
+  expect_fn(400, -(kn / zeta) * (d_max - soft), "softening envelope");
+  EXPECT_EQ(csv.rows[400][LawCsv::state], "damaged");
+  // Row 800, unloading on the secant from kappa (the opening at row 600) toward D_init:
+  // Fn = -Kn2 delta, Kn2 = (Kn / zeta)(delta_max - kappa) / kappa.
+  const double kappa = csv.number(600, ux), unload = csv.number(800, ux);
+  ASSERT_GT(unload, 0.0);
+  ASSERT_LT(unload, kappa);
+  expect_fn(800, -(kn / zeta) * (d_max - kappa) / kappa * unload, "secant unloading");
+  // Row 1200, closed into compression: Kn restored, Fn = +Kn |delta| = +350 N.
+  ASSERT_LT(csv.number(1200, ux), 0.0);
+  expect_fn(1200, -kn * csv.number(1200, ux), "compression after damage");
+  // Past delta_max the link is broken and carries nothing.
+  EXPECT_EQ(csv.rows.back()[LawCsv::state], "broken");
+  EXPECT_GT(csv.number(csv.rows.size() - 1, ux), d_max);
 }
 
 // The peer workload needs the packing in shared/peers beside the repository (CI provides it).
