@@ -5,9 +5,10 @@
 //
 // Both are checked with the examples' setting: the structured mesh (the default for a box, as the
 // paper's Figure 2) stopped at compactness 0.615 (specimen.target_compactness), which gives 8 952
-// DEs at 4 tets per width and 44 422 at 7 (docs/performance.md "Packing"). The 7 tets per width
-// test takes about a second. Both print the count, mean radius, compactness and seconds after each
-// stage: ./cdem_tests --gtest_filter='JerierReference.*'
+// DEs at 4 tets per width and 44 422 at 7 (docs/performance.md "Packing"). Both print the count,
+// mean radius and compactness after each stage: ./cdem_tests --gtest_filter='JerierReference.*'.
+// The wall time is the benchmark's (bench/bench_packing.cpp: cdem_microbench
+// --benchmark_filter=JerierReference), not a test's: a loaded machine must not fail a test.
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -35,10 +36,9 @@ Reference pack_reference_box(double tets_per_width, double target_compactness) {
   std::printf("%g tets per width, target compactness %g: %zu tets, mean edge %.4f m, rmin %.2f rmax %.2f mm\n",
               tets_per_width, target_compactness, mesh.tets.size(), st.mean_edge, 1e3 * st.rmin, 1e3 * st.rmax);
   for (const PackingStage& stage : st.stages)
-    std::printf("  %-13s %7zu spheres  compactness %.4f  %6.3f s\n", stage.name.c_str(), stage.count, stage.compactness,
-                stage.seconds);
-  std::printf("  => %zu spheres, mean radius %.3f cm, compactness %.4f (probe %.4f), %.2f s\n", r.packing.size(),
-              100 * st.rmean, st.compactness, st.probe_compactness, st.seconds);
+    std::printf("  %-13s %7zu spheres  compactness %.4f\n", stage.name.c_str(), stage.count, stage.compactness);
+  std::printf("  => %zu spheres, mean radius %.3f cm, compactness %.4f (probe %.4f)\n", r.packing.size(),
+              100 * st.rmean, st.compactness, st.probe_compactness);
   return r;
 }
 
@@ -50,7 +50,6 @@ TEST(JerierReference, FourTetsPerWidth) {
   EXPECT_LE(s.rmean, 0.0065);
   EXPECT_NEAR(s.radius_max / s.radius_min, 3.0, 0.03);
   EXPECT_GE(s.compactness, 0.60);
-  EXPECT_LT(s.seconds, 10.0);  // 0.2 s
 }
 
 TEST(JerierReference, SevenTetsPerWidth) {
@@ -59,7 +58,6 @@ TEST(JerierReference, SevenTetsPerWidth) {
   EXPECT_NEAR(static_cast<double>(r.packing.size()), 48000, 0.10 * 48000);  // 44 422 measured
   EXPECT_NEAR(s.radius_max / s.radius_min, 3.0, 0.03);
   EXPECT_GE(s.compactness, 0.61);  // 0.615
-  EXPECT_LT(s.seconds, 60.0);      // 1 s
 }
 
 }  // namespace
