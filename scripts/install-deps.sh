@@ -4,10 +4,11 @@ set -euo pipefail
 PACKAGES=(
   g++ cmake ninja-build make pkg-config
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libnanoflann-dev libeigen3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev libcgal-dev
   clang libclang-rt-dev   # scripts/fuzz.sh: libFuzzer (libclang-rt is only recommended by clang)
-  python3 python3-numpy python3-matplotlib python3-vtk9 python3-meshio
+  libomp-dev              # scripts/fuzz.sh too: clang's omp.h and libomp (GCC's builds use libgomp)
+  python3 python3-numpy python3-matplotlib python3-vtk9
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
