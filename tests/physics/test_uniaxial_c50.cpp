@@ -359,8 +359,8 @@ StaticSolution static_solution(const Assembly& a, double platen_thickness) {
 // above the isostatic count (Agnolin & Roux 2007 on sphere packings: the Voigt estimate brackets the
 // bulk modulus well and fails for the shear modulus in poorly coordinated packings; for random spring
 // networks G / G_aff ~ 1 - Z_c / Z, Z_c = 4 with tangential springs and rotations). E = 9 K G / (3 K + G)
-// grows with both moduli, so E / E_aff >= G / G_aff: with Z = 12 inside and about 9 over all DEs, at
-// least 1 - 4/9 = 0.55. Hence [0.55, 1]. The static solution of the same network (above) computes
+// grows with both moduli, so E / E_aff >= G / G_aff: with Z = 12 inside and 9.8 (small specimen) to
+// 10.4 (reference) over all DEs, at least 1 - 4/9.8 = 0.59. Hence [0.55, 1]. The static solution of the same network (above) computes
 // the fraction itself; the quasi-static test must give that E within 1 % and that nu within 0.002: its
 // rate keeps the kinetic energy below 1e-3 of the elastic one (MODEL.md 2), the local damping acts on
 // the unbalanced forces only, and the response is linear (measured: 1e-4 and 1e-4).
@@ -371,9 +371,9 @@ StaticSolution static_solution(const Assembly& a, double platen_thickness) {
 void expect_affine_relation(const LabRun& r, bool bound_applies) {
   const AffineEstimate e = affine_estimate(r.assembly, r.platen_thickness);
   const TestResult& t = r.result;
-  std::printf("affine: kappa %.4f, E_aff %.2f GPa, nu_aff %.4f, E_bound %.2f GPa (nu' %.4f); measured E %.2f GPa "
+  std::printf("Z %.2f (interior %.2f); affine: kappa %.4f, E_aff %.2f GPa, nu_aff %.4f, E_bound %.2f GPa (nu' %.4f); measured E %.2f GPa "
               "(platen %.2f), nu %.4f: E / E_aff %.3f, E_platen / E_bound %.3f, nu / nu_aff %.3f\n",
-              e.kappa, 1e-9 * e.young_modulus, e.poisson_ratio, 1e-9 * e.young_bound, e.poisson_trial,
+              r.assembly.coordination, r.assembly.coordination_interior, e.kappa, 1e-9 * e.young_modulus, e.poisson_ratio, 1e-9 * e.young_bound, e.poisson_trial,
               1e-9 * t.young_modulus, 1e-9 * t.young_modulus_platen, t.poisson_ratio, t.young_modulus / e.young_modulus,
               t.young_modulus_platen / e.young_bound, t.poisson_ratio / e.poisson_ratio);
   // The fabric is near isotropic: the tensor's nu is the isotropic formula's.
