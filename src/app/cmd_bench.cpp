@@ -6,7 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/input_context.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "lab/specimen.hpp"
 #include "lab/uniaxial_setup.hpp"
 

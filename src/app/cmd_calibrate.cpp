@@ -18,8 +18,8 @@
 #include "calibration/report.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case.hpp"
-#include "io/case_writer.hpp"
+#include "input/case.hpp"
+#include "input/case_writer.hpp"
 #include "io/plot.hpp"
 #include "lab/specimen.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "app/commands.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "lab/law_driver.hpp"
 
 namespace cdem {

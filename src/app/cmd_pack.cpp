@@ -7,7 +7,7 @@
 #include "app/commands.hpp"
 #include "app/input_context.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "io/packing_csv.hpp"
 #include "io/vtk_writer.hpp"
 #include "lab/specimen.hpp"
@@ -45,7 +45,7 @@ void add_pack_command(CLI::App& app) {
     write_file_atomically(opt->out_dir + "/packing_report.json", report.dump(2) + "\n");
     fmt::print("pack: {} DEs, mean radius {:.4g} m, compactness {:.4f}, lambda {:.4f} (set on the {} count), Z {:.3f} "
                "(interior {:.3f}, {} DEs) -> {}/\n", a.spheres.size(), report["radius_mean"].get<double>(), a.compactness,
-               a.lambda, to_string(a.coordination_over), a.coordination, a.coordination_interior, a.interior_particles,
+               a.lambda, enum_name(a.coordination_over), a.coordination, a.coordination_interior, a.interior_particles,
                opt->out_dir);
   });
 }

@@ -7,12 +7,13 @@
 #include <map>
 #include <memory>
 
+#include "core/clock.hpp"
 #include "app/commands.hpp"
 #include "app/run_case.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "io/plot.hpp"
 #include "io/sweep_grid.hpp"
 #include "io/sweep_table.hpp"
@@ -21,7 +22,6 @@ namespace cdem {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 struct SweepOptions {
   RunRequest base;
@@ -118,7 +118,7 @@ void run_sweep(const SweepOptions& o) {
       std::string line;
       for (const SweepRecord& r : rows) line += fmt::format("{}{}", line.empty() ? "" : "; ", short_result(r));
       fmt::print(stderr, "sweep: run {}/{} done in {:.1f} s: {}\n", i + 1, grid.size(),
-                 std::chrono::duration<double>(Clock::now() - start).count(), line);
+                 seconds_since(start), line);
       records.insert(records.end(), rows.begin(), rows.end());
     } catch (const Interrupted&) {
       throw;  // the run wrote its checkpoint: the sweep stops there, --resume goes on
@@ -137,7 +137,7 @@ void run_sweep(const SweepOptions& o) {
   }
   plot_overlays(o.base.out_dir, axes, records);
   fmt::print("sweep: {} runs in {:.1f} s -> {}/sweep.csv, sweep.md, <test>_curves.png\n", grid.size(),
-             std::chrono::duration<double>(Clock::now() - t0).count(), o.base.out_dir);
+             seconds_since(t0), o.base.out_dir);
   if (bad_input) throw InputError("some runs of the sweep had bad input (sweep.csv says which and why)");
   if (failed) throw RunError("some runs of the sweep failed (sweep.csv says which and why)");
 }

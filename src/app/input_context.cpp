@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "io/yaml_schema.hpp"
+#include "input/yaml_schema.hpp"
 
 namespace cdem {
 namespace {
@@ -34,7 +34,7 @@ std::string in_case_context(const Case& c, const std::vector<std::string>& overr
     const yaml::Document doc(c.file, "case", overrides);
     return fmt::format("{}: {}", doc.origin(key), message);
   }
-  if (c.specimen.shape == "packing" && message.find("packing") != std::string::npos)
+  if (c.specimen.shape == SpecimenShape::packing && message.find("packing") != std::string::npos)
     return fmt::format("{}: {}", c.specimen.file, message);
   return fmt::format("{}: {}", c.file, message);
 }

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 
 namespace cdem {
 

@@ -11,13 +11,15 @@
 
 #include "app/input_context.hpp"
 #include "app/run_report.hpp"
+#include "core/clock.hpp"
+#include "core/read_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "io/packing_csv.hpp"
 #include "io/plot.hpp"
-#include "io/yaml_schema.hpp"
+#include "input/yaml_schema.hpp"
 #include "lab/checkpoint.hpp"
 #include "lab/specimen.hpp"
 #include "lab/test_outputs.hpp"
@@ -26,8 +28,6 @@
 namespace cdem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // A checkpoint or a finished test is only reused for the same case identity and test (bitwise
 // continuation needs all of them).
@@ -60,7 +60,7 @@ void remove_test_outputs(const std::string& dir) {
 std::optional<nlohmann::ordered_json> finished_result(const std::string& path, std::uint64_t fingerprint) {
   nlohmann::ordered_json done;
   try {
-    done = nlohmann::ordered_json::parse(read_file_bytes(path));
+    done = nlohmann::ordered_json::parse(read_file(path));
     if (done.value("fingerprint", std::string()) != fmt::format("{:016x}", fingerprint)) return std::nullopt;
     return done.at("result");
   } catch (const nlohmann::json::exception& e) {
@@ -164,9 +164,9 @@ nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assemb
 
 std::string case_identity(const std::string& case_file, const std::vector<std::string>& overrides, const Case& c) {
   std::string text = "cdem " CDEM_VERSION "\n";
-  text += read_file_bytes(case_file);
+  text += read_file(case_file);
   for (const auto& s : overrides) text.append("\n--set ").append(s);
-  if (!c.specimen.file.empty()) text.append("\n").append(read_file_bytes(c.specimen.file));
+  if (!c.specimen.file.empty()) text.append("\n").append(read_file(c.specimen.file));
   return text;
 }
 
@@ -179,7 +179,7 @@ std::string test_identity(const std::string& case_file, const std::vector<std::s
   out << tree;
   std::string text = "cdem " CDEM_VERSION "\n";
   text += out.c_str();
-  if (!c.specimen.file.empty()) text.append("\n").append(read_file_bytes(c.specimen.file));
+  if (!c.specimen.file.empty()) text.append("\n").append(read_file(c.specimen.file));
   return text;
 }
 

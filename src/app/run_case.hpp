@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/case.hpp"
+#include "input/case.hpp"
 
 namespace cdem {
 

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "core/clock.hpp"
 #include "lab/test_outputs.hpp"
 
 namespace cdem {
 
-using Clock = std::chrono::steady_clock;
 
 ProgressReporter::ProgressReporter(std::string name, double every_seconds, bool quiet)
     : name_(std::move(name)), every_(every_seconds), quiet_(quiet), last_(Clock::now()) {}
@@ -47,7 +47,7 @@ void print_test_end(const std::string& name, const TestResult& r, const PhaseTim
   const double solver = t.detection + t.laws + t.gather + t.integration;
   const double other = std::max(0.0, total - solver - timer.output - timer.checkpoint);
   fmt::print(stderr, "{}: {} steps, stop: {}, peak {:.4g} MPa at strain {:.4e}, {} links broken ({} tensile, {} shear)\n",
-             name, r.steps, r.stop_reason, r.peak_stress * 1e-6, r.peak_strain, r.broken_tensile + r.broken_shear,
+             name, r.steps, enum_name(r.stop_reason), r.peak_stress * 1e-6, r.peak_strain, r.broken_tensile + r.broken_shear,
              r.broken_tensile, r.broken_shear);
   fmt::print(stderr, "{}: phase            seconds   %  (this invocation)\n", name);
   auto line = [&](const char* phase, double s) {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "lab/uniaxial_test.hpp"
 
 namespace cdem {

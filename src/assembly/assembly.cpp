@@ -201,7 +201,7 @@ Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
   if (weight_sum.back() / counted < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
                                  "reaches Z = {:.2f} counted over {} DEs); lower it or use a denser packing",
-                                 options.coordination, max_lambda, weight_sum.back() / counted, to_string(options.coordination_over)));
+                                 options.coordination, max_lambda, weight_sum.back() / counted, enum_name(options.coordination_over)));
   // lambda >= 1 (docs/model.md 1.2): overlapping pairs are always linked, so that no contact starts prestressed.
   out.lambda = std::max(1.0, find_lambda(sorted_ratio, weight_sum, counted, options.coordination));
   out.coordination_over = options.coordination_over;
@@ -239,6 +239,5 @@ Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
   return out;
 }
 
-const char* to_string(CoordinationCount c) { return c == CoordinationCount::all ? "all" : "interior"; }
 
 }  // namespace cdem

@@ -8,16 +8,10 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "geometry/specimen_config.hpp"
 #include "packing/sphere_packing.hpp"
 
 namespace cdem {
-
-// Which DEs the target coordination counts. Surface DEs lack the neighbours beyond the surface: a
-// count over every DE drives lambda up until the interior carries about 14 links (docs/model.md).
-enum class CoordinationCount : std::uint8_t {
-  interior,  // Z over the DEs whose centre is more than interior_depth from the surface (the default)
-  all,       // Z = 2 N_links / N_DE over every DE
-};
 
 struct AssemblyOptions {
   double coordination = 12;         // target mean number of links per counted DE (sets lambda)
@@ -64,6 +58,5 @@ struct Assembly {
 // count, or cannot reach the coordination with lambda <= 3.
 Assembly assemble(const SpherePacking& packing, const AssemblyOptions& options);
 
-const char* to_string(CoordinationCount c);  // "interior" | "all"
 
 }  // namespace cdem

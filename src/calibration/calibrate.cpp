@@ -204,7 +204,7 @@ class Calibration {
                            [&](double x) {
                              m_.softening = x;
                              const Measured r = test("strength", TestKind::tension, strength_parameters());
-                             if (r.stop_reason != "post_peak" || !r.fracture_energy)
+                             if (r.stop_reason != StopReason::post_peak || !r.fracture_energy)
                                throw RunError("a tension test reached test.stop.max_strain before softening past its peak: "
                                               "its fracture energy is incomplete (raise test.stop.max_strain)");
                              return *r.fracture_energy;

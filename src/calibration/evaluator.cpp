@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/read_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
@@ -68,7 +69,7 @@ nlohmann::ordered_json measured_json(const Measured& m) {
   j["post_peak_work"] = m.post_peak_work ? nlohmann::ordered_json(*m.post_peak_work) : nlohmann::ordered_json();
   j["steps"] = m.steps;
   j["quasi_static"] = m.quasi_static;
-  j["stop_reason"] = m.stop_reason;
+  j["stop_reason"] = enum_name(m.stop_reason);
   return j;
 }
 
@@ -105,7 +106,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   const std::string path = dir_ + "/" + key + ".json";
   if (resume_ && std::filesystem::exists(path)) {
     try {
-      const auto j = nlohmann::json::parse(read_file_bytes(path));
+      const auto j = nlohmann::json::parse(read_file(path));
       const auto& m = j.at("measured");
       e.measured.young_modulus = m.at("young_modulus");
       e.measured.poisson_ratio = m.at("poisson_ratio");
@@ -116,7 +117,8 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
       e.measured.post_peak_work = optional_number(m, "post_peak_work");
       e.measured.steps = m.at("steps");
       e.measured.quasi_static = m.at("quasi_static");
-      e.measured.stop_reason = m.value("stop_reason", std::string());
+      e.measured.stop_reason =
+          enum_from_name<StopReason>(m.value("stop_reason", std::string())).value_or(StopReason::running);
       e.wall_seconds = j.at("wall_seconds");
       e.reused = true;
       done_.push_back(std::move(e));

@@ -11,9 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "lab/specimen.hpp"
 #include "lab/uniaxial_setup.hpp"
+#include "lab/uniaxial_test.hpp"
 
 namespace cdem {
 
@@ -26,7 +27,7 @@ struct Measured {
   std::optional<double> post_peak_work;         // tension: the curve's post-peak work on the crack opening, J/m^2
   std::uint64_t steps = 0;
   bool quasi_static = true;
-  std::string stop_reason;  // post_peak | max_strain
+  StopReason stop_reason = StopReason::running;
 };
 
 struct Evaluation {

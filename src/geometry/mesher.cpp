@@ -198,8 +198,8 @@ MeshedGeometry mesh_box(const SpecimenConfig& s) {
     gmsh::model::occ::synchronize();
   });
   MeshedGeometry g;
-  g.mesh = s.box_mesh == "structured" ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
-  if (s.box_mesh == "structured" && s.mesh_jitter > 0) {
+  g.mesh = s.box_mesh == BoxMesh::structured ? mesh_box_structured(s.size, h, source) : mesh_model(h, source, false);
+  if (s.box_mesh == BoxMesh::structured && s.mesh_jitter > 0) {
     std::array<long, 3> cells{};
     for (int k = 0; k < 3; ++k) cells[k] = grid_cells(s.size[k], h);
     jitter_grid_nodes(g.mesh, s.size, cells, s.mesh_jitter, s.seed);
@@ -300,10 +300,10 @@ MeshedGeometry mesh_file(const SpecimenConfig& s, bool with_surface) {
 }
 
 MeshedGeometry mesh_geometry(const SpecimenConfig& s, bool with_surface) {
-  if (s.shape == "box") return mesh_box(s);
-  if (s.shape == "cylinder") return mesh_cylinder(s, with_surface);
-  if (s.shape == "mesh") return mesh_file(s, with_surface);
-  if (s.shape == "packing")
+  if (s.shape == SpecimenShape::box) return mesh_box(s);
+  if (s.shape == SpecimenShape::cylinder) return mesh_cylinder(s, with_surface);
+  if (s.shape == SpecimenShape::mesh) return mesh_file(s, with_surface);
+  if (s.shape == SpecimenShape::packing)
     throw InputError("specimen.shape: 'packing' reads its spheres from specimen.file and has no mesh");
   throw InputError(fmt::format("specimen.shape: unknown shape '{}': expected box, cylinder or mesh", s.shape));
 }

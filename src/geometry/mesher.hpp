@@ -33,7 +33,7 @@
 
 #include "geometry/surface_mesh.hpp"
 #include "geometry/tet_mesh.hpp"
-#include "io/case.hpp"
+#include "geometry/specimen_config.hpp"
 
 namespace cdem {
 

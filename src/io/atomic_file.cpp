@@ -80,11 +80,4 @@ void ensure_directory(const std::string& path) {
                                  "(not an existing file, and writable)", path, ec ? ec.message() : "not a directory"));
 }
 
-std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace cdem

@@ -36,7 +36,4 @@ std::size_t remove_orphaned_temporaries(const std::string& dir);
 // name, no permission: the -o given is wrong).
 void ensure_directory(const std::string& path);
 
-// The whole file (empty when it cannot be read: for files the caller has opened before).
-std::string read_file_bytes(const std::string& path);
-
 }  // namespace cdem

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/binary_archive.hpp"
 
@@ -169,13 +170,9 @@ class Load {
 };
 
 std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);  // also refuses a directory
-  std::string bytes(ec ? 0 : size, '\0');
-  std::ifstream in(path, std::ios::binary);
-  if (ec || !in || !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
-    throw InputError(fmt::format("{}: cannot read the checkpoint ({}): rerun without --resume", path,
-                                 ec ? ec.message() : "read error"));
+  std::string bytes;
+  if (const std::string why = try_read_file(path, bytes); !why.empty())
+    throw InputError(fmt::format("{}: cannot read the checkpoint ({}): rerun without --resume", path, why));
   return bytes;
 }
 

@@ -24,7 +24,7 @@ void check_finite(const LawRow& row, std::size_t segment) {
 
 template <class M>
 void drive_model(const LawCase& law, const std::function<void(const LawRow&)>& sink) {
-  const bool cohesive = law.link == "cohesive";
+  const bool cohesive = law.link == LawLink::cohesive;
   if (cohesive && !M::bonded)
     throw InputError(fmt::format("{}: link = cohesive: the {} model has no cohesive links; use link: contact",
                                  law.file, M::name));

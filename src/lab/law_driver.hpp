@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/case.hpp"
+#include "lab/law_config.hpp"
 #include "core/vec3.hpp"
 
 namespace cdem {

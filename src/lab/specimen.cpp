@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "io/packing_csv.hpp"
 #include "lab/specimen_mesh.hpp"
@@ -11,25 +12,23 @@
 namespace cdem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
 
 AssemblyOptions assembly_options(const SpecimenConfig& s) {
   AssemblyOptions o;
   o.coordination = s.coordination;
-  o.coordination_over = s.coordination_over == "all" ? CoordinationCount::all : CoordinationCount::interior;
-  o.link_skin = s.skin == "linked";
+  o.coordination_over = s.coordination_over == CoordinationCount::all ? CoordinationCount::all : CoordinationCount::interior;
+  o.link_skin = s.skin == SkinLinks::linked;
   o.platen_thickness = s.platen_thickness;
   return o;
 }
 
-SpecimenPacking pack_specimen(const Case& c) {
+SpecimenPacking pack_specimen(const LabCase& c) {
   SpecimenPacking p;
   p.options = assembly_options(c.specimen);
   const auto t0 = Clock::now();
-  if (c.specimen.shape == "packing") {
+  if (c.specimen.shape == SpecimenShape::packing) {
     p.packing = read_packing_csv(c.specimen.file);
     if (static_cast<double>(p.packing.size()) > c.specimen.max_particles)
       throw InputError(fmt::format("{}: the packing holds {} spheres, above specimen.max_particles = {:.3g}: raise the "
@@ -56,6 +55,6 @@ SpecimenBuild assemble_specimen(const SpecimenPacking& p) {
   return b;
 }
 
-SpecimenBuild build_specimen(const Case& c) { return assemble_specimen(pack_specimen(c)); }
+SpecimenBuild build_specimen(const LabCase& c) { return assemble_specimen(pack_specimen(c)); }
 
 }  // namespace cdem

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "assembly/assembly.hpp"
-#include "io/case.hpp"
+#include "lab/test_config.hpp"
 #include "packing/jerier.hpp"
 
 namespace cdem {
@@ -29,8 +29,8 @@ struct SpecimenPacking {
 };
 
 // Throws InputError for bad geometry or packing input.
-SpecimenPacking pack_specimen(const Case& c);
+SpecimenPacking pack_specimen(const LabCase& c);
 SpecimenBuild assemble_specimen(const SpecimenPacking& packing);
-SpecimenBuild build_specimen(const Case& c);  // pack_specimen, then assemble_specimen
+SpecimenBuild build_specimen(const LabCase& c);  // pack_specimen, then assemble_specimen
 
 }  // namespace cdem

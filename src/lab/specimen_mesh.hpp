@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/case.hpp"
+#include "lab/test_config.hpp"
 #include "packing/jerier.hpp"
 #include "packing/sphere_packing.hpp"
 

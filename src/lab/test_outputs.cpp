@@ -74,7 +74,7 @@ nlohmann::ordered_json result_json(const TestResult& r, double wall_seconds) {
   }
   j["steps"] = r.steps;
   j["wall_seconds"] = wall_seconds;
-  j["stop_reason"] = r.stop_reason;
+  j["stop_reason"] = enum_name(r.stop_reason);
   j["young_modulus_platen"] = r.young_modulus_platen;
   j["elastic_fit"] = {{"stress_low", r.fit_stress_low}, {"stress_high", r.fit_stress_high}, {"points", r.fit_points},
                       {"strain", "least-squares fit over the interior DEs"}, {"particles", r.strain_fit_particles}};
@@ -100,7 +100,7 @@ nlohmann::ordered_json specimen_json(const SpecimenBuild& b) {
   j["n_links"] = a.links.size();
   j["coordination"] = a.coordination;
   j["coordination_interior"] = a.coordination_interior;
-  j["coordination_over"] = to_string(a.coordination_over);
+  j["coordination_over"] = enum_name(a.coordination_over);
   j["interior_particles"] = a.interior_particles;
   nlohmann::ordered_json profile = nlohmann::ordered_json::array();
   for (const CoordinationBand& band : a.coordination_profile)

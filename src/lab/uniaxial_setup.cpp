@@ -10,12 +10,12 @@
 
 namespace cdem {
 
-double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio) {
+double quasi_static_elastic_rate(const LabCase& c, double net_length, double kinetic_ratio) {
   const double strain = c.test.elastic_test_window[0] * c.test.elastic_max_strain;
   return strain * std::sqrt(6 * c.material.young_modulus * kinetic_ratio / c.material.density) / net_length;
 }
 
-double strain_rate(const Case& c, const Assembly& a, TestKind kind) {
+double strain_rate(const LabCase& c, const Assembly& a, TestKind kind) {
   const TestConfig& t = c.test;
   switch (kind) {
     case TestKind::compression: return t.strain_rate;
@@ -44,7 +44,7 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
   return o;
 }
 
-Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirection direction, double strain_rate) {
+Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate) {
   const double length = a.box_max.x - a.box_min.x;
   const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
   const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
@@ -69,7 +69,7 @@ Simulation make_uniaxial_simulation(const Assembly& a, const Case& c, LoadDirect
   VelocityGroup low, high;
   low.velocity = {sign * speed, 0, 0};
   high.velocity = {-sign * speed, 0, 0};
-  const bool fixed = c.test.platen_lateral == "fixed";  // a rough platen: no lateral slip, no rotation
+  const bool fixed = c.test.platen_lateral == PlatenLateral::fixed;  // a rough platen: no lateral slip, no rotation
   for (VelocityGroup* g : {&low, &high}) {
     g->prescribe[1] = g->prescribe[2] = fixed;
     g->fix_rotation = fixed;

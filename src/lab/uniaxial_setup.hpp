@@ -3,7 +3,7 @@
 #include <string>
 
 #include "assembly/assembly.hpp"
-#include "io/case.hpp"
+#include "lab/test_config.hpp"
 #include "solver/simulation.hpp"
 
 namespace cdem {
@@ -26,18 +26,18 @@ UniaxialGeometry uniaxial_geometry(const Assembly& assembly, double platen_thick
 
 // The test's strain rate (1/s): test.strain_rate; test.strain_rate_tension for tension when given;
 // test.strain_rate_elastic for the elastic test when given, else quasi_static_elastic_rate.
-double strain_rate(const Case& c, const Assembly& assembly, TestKind kind);
+double strain_rate(const LabCase& c, const Assembly& assembly, TestKind kind);
 
 // The elastic test's default rate: the kinetic energy of the imposed straining, rho rate^2 L^3 A / 24
 // (the linear velocity field over the net length L), stays below `kinetic_ratio` x the elastic energy
 // E eps^2 A L / 2 from the first strain of the fit window on (eps = elastic_test_window low x elastic_max_strain),
 // with a factor 2 to spare in energy: rate = eps sqrt(12 E kinetic_ratio / (2 rho L^2)).
-double quasi_static_elastic_rate(const Case& c, double net_length, double kinetic_ratio = 1e-3);
+double quasi_static_elastic_rate(const LabCase& c, double net_length, double kinetic_ratio = 1e-3);
 
 // The solver over the assembly: DE density = concrete density / compactness (docs/model.md 2), the
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
 // docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed).
-Simulation make_uniaxial_simulation(const Assembly& assembly, const Case& c, LoadDirection direction,
+Simulation make_uniaxial_simulation(const Assembly& assembly, const LabCase& c, LoadDirection direction,
                                     double strain_rate);
 
 SolverOptions solver_options(const SolverConfig& config, const Assembly& assembly);

@@ -47,7 +47,7 @@ void advance_mark(double& next, double strain, double every) {
 
 }  // namespace
 
-UniaxialTest::UniaxialTest(const Assembly& a, const Case& c, TestKind kind)
+UniaxialTest::UniaxialTest(const Assembly& a, const LabCase& c, TestKind kind)
     : sim_(make_uniaxial_simulation(a, c, direction_of(kind), cdem::strain_rate(c, a, kind))),
       kind_(kind),
       geometry_(uniaxial_geometry(a, c.specimen.platen_thickness)),
@@ -130,10 +130,10 @@ void UniaxialTest::take_row(const Hooks& hooks) {
     peak_row_ = curve_.size() - 1;
   }
   if (row.strain_axial >= max_strain_)
-    stop_reason_ = "max_strain";
+    stop_reason_ = StopReason::max_strain;
   else if (kind_ != TestKind::elastic && peak_stress_ > 0 && curve_.size() - 1 > peak_row_ &&
            row.stress_axial < post_peak_ratio_ * peak_stress_)
-    stop_reason_ = "post_peak";
+    stop_reason_ = StopReason::post_peak;
   if (hooks.row) hooks.row(*this, row);
   const bool vtk_due = row.strain_axial >= next_vtk_strain_;
   advance_mark(next_vtk_strain_, row.strain_axial, vtk_every_);
@@ -236,7 +236,7 @@ nlohmann::json UniaxialTest::lab_state() const {
   for (const auto& [t, file] : snapshots_) snaps.push_back({t, file});
   return {{"test", to_string(kind_)}, {"curve", rows}, {"snapshots", snaps}, {"next_row_strain", next_row_strain_},
           {"next_vtk_strain", next_vtk_strain_}, {"peak_stress", peak_stress_}, {"peak_row", peak_row_},
-          {"stop_reason", stop_reason_}};
+          {"stop_reason", enum_name(stop_reason_)}};
 }
 
 void UniaxialTest::restore_lab_state(const nlohmann::json& s) {
@@ -258,7 +258,7 @@ void UniaxialTest::restore_lab_state(const nlohmann::json& s) {
     next_vtk_strain_ = s.at("next_vtk_strain");
     peak_stress_ = s.at("peak_stress");
     peak_row_ = s.at("peak_row");
-    stop_reason_ = s.at("stop_reason");
+    stop_reason_ = enum_from_name<StopReason>(s.at("stop_reason").get<std::string>()).value_or(StopReason::running);
   } catch (const nlohmann::json::exception& e) {
     throw RunError(fmt::format("the checkpoint's lab state is unreadable ({}): rerun without --resume", e.what()));
   }

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assembly/assembly.hpp"
-#include "io/case.hpp"
+#include "lab/test_config.hpp"
 #include "lab/uniaxial_setup.hpp"
 #include "solver/simulation.hpp"
 
@@ -40,9 +40,16 @@ struct QuasiStaticLimits {
   double window = 0.5;                // checked on the pre-peak rows with stress >= window x peak
 };
 
+// Why a test stopped (running: it has not).
+enum class StopReason : std::uint8_t { running, post_peak, max_strain };
+template <>
+struct EnumNames<StopReason> {
+  static constexpr std::array<std::string_view, 3> names = {"running", "post_peak", "max_strain"};
+};
+
 struct TestResult {
   TestKind kind = TestKind::compression;
-  std::string stop_reason;  // post_peak | max_strain
+  StopReason stop_reason = StopReason::running;
   double young_modulus = 0, poisson_ratio = 0;  // from the interior fit
   double young_modulus_platen = 0;              // the same window against the platen strain
   double fit_stress_low = 0, fit_stress_high = 0;  // the stress window of the fit, Pa
@@ -70,11 +77,11 @@ class UniaxialTest {
     std::function<void(UniaxialTest&, double strain)> snapshot;  // at each ParaView snapshot strain
   };
 
-  UniaxialTest(const Assembly& assembly, const Case& c, TestKind kind);
+  UniaxialTest(const Assembly& assembly, const LabCase& c, TestKind kind);
 
   // Runs until the test stops or `max_steps` more steps have run; returns finished().
   bool advance(std::uint64_t max_steps, const Hooks& hooks);
-  bool finished() const { return !stop_reason_.empty(); }
+  bool finished() const { return stop_reason_ != StopReason::running; }
 
   TestKind kind() const { return kind_; }
   const Simulation& simulation() const { return sim_; }
@@ -116,7 +123,7 @@ class UniaxialTest {
   std::vector<std::pair<double, std::string>> snapshots_;
   double next_row_strain_ = 0, next_vtk_strain_ = 0, peak_stress_ = 0;
   std::size_t peak_row_ = 0;
-  std::string stop_reason_;
+  StopReason stop_reason_ = StopReason::running;
 };
 
 }  // namespace cdem

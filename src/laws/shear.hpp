@@ -21,10 +21,6 @@ inline Vec3Of<T> frame_spin(const Vec3Of<T>& normal_old, const Vec3Of<T>& normal
 template <class T>
 inline Vec3Of<T> carry_with_spin(const Vec3Of<T>& v, const Vec3Of<T>& spin) { return v - cross(v, spin); }
 
-inline Vec3 carry_to_new_plane(const Vec3& v, const Vec3& normal_old, const Vec3& normal_new, double twist) {
-  return carry_with_spin(v, frame_spin(normal_old, normal_new, twist));
-}
-
 template <class T>
 inline T twist_angle(const Vec3Of<T>& angular_velocity_a, const Vec3Of<T>& angular_velocity_b, const Vec3Of<T>& normal,
                      double dt) {

@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <string>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/pair_search.hpp"
 #include "solver/integrator.hpp"
@@ -16,8 +17,6 @@
 namespace cdem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // The link partners of each particle, for excluding linked pairs from the contact candidates.
 bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i, std::uint32_t j) {

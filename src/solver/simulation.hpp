@@ -87,7 +87,7 @@ class Simulation {
   const Particles& particles() const { return particles_; }
   Particles& particles() { return particles_; }
   const InteractionList& links() const { return links_; }
-  const InteractionList& contacts() const { return candidates_; }
+  const InteractionList& candidates() const { return candidates_; }  // contact candidates (the Verlet list)
   std::size_t active_contacts() const;
   std::uint64_t contacts_created() const { return contacts_created_; }  // since the start
   const FailureCounts& failures() const { return failures_; }

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "app/cli_runner.hpp"
 #include "io/yaml_test_files.hpp"
 
@@ -274,7 +274,7 @@ TEST(Cli, LawCsvIsRepeatableAndHoldsTheCohesiveNormalLawOfEq2) {
 
   const LawCase law = load_law_case(file);
   const Material& m = law.material;
-  ASSERT_EQ(law.link, "cohesive");
+  ASSERT_EQ(law.link, LawLink::cohesive);
   // Eq. 2 with the MTL's alpha, beta, gamma: Kn = (E Sint / D_init) (1 + a) / (b (1 + nu) + g (1 - a nu)).
   const double alpha = 4.4, beta = 3.34, gamma = 4.57, nu = m.poisson_ratio;
   const double r = std::min(law.radius_a, law.radius_b), sint = std::numbers::pi * r * r;

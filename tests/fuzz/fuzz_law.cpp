@@ -1,6 +1,6 @@
 // The law reader (io/law_loader.cpp: the path with its nested repeat blocks) on any bytes.
 #include "fuzz_support.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = cdem::fuzz::bytes_of(data, size);

@@ -17,7 +17,7 @@ namespace {
 
 SpecimenConfig cylinder(double d, double height, double tets_per_width) {
   SpecimenConfig s;
-  s.shape = "cylinder";
+  s.shape = SpecimenShape::cylinder;
   s.diameter = d;
   s.height = height;
   s.tets_per_width = tets_per_width;
@@ -26,7 +26,7 @@ SpecimenConfig cylinder(double d, double height, double tets_per_width) {
 
 SpecimenConfig from_file(const std::string& path, double tets_per_width = 4) {
   SpecimenConfig s;
-  s.shape = "mesh";
+  s.shape = SpecimenShape::mesh;
   s.file = path;
   s.tets_per_width = tets_per_width;
   return s;
@@ -116,7 +116,7 @@ TEST(CadSurface, Deterministic) {
 
 TEST(CadSurface, NoneWhereTheTetsBoundaryIsTheSurface) {
   SpecimenConfig box;
-  box.shape = "box";
+  box.shape = SpecimenShape::box;
   box.size = {0.2, 0.1, 0.1};
   EXPECT_TRUE(mesh_specimen_geometry(box).true_surface.empty());
   test::TempDir dir;

@@ -25,14 +25,14 @@ using test::TempDir;
 
 SpecimenConfig box(double lx = 0.45, double ly = 0.20, double lz = 0.20) {
   SpecimenConfig s;
-  s.shape = "box";
+  s.shape = SpecimenShape::box;
   s.size = {lx, ly, lz};
   return s;
 }
 
 SpecimenConfig file(const std::string& path) {
   SpecimenConfig s;
-  s.shape = "mesh";
+  s.shape = SpecimenShape::mesh;
   s.file = path;
   return s;
 }
@@ -130,7 +130,7 @@ TEST(Mesher, JitteredGridKeepsTheBoxAndFollowsTheSeed) {
 
 TEST(Mesher, UnstructuredBoxOnRequest) {
   SpecimenConfig s = box();
-  s.box_mesh = "unstructured";
+  s.box_mesh = BoxMesh::unstructured;
   const TetMesh m = mesh_specimen(s);
   expect_valid(m);
   EXPECT_NEAR(total_volume(m), 0.018, 1e-9 * 0.018);
@@ -165,7 +165,7 @@ TEST(Mesher, BoxWidthIsTheSmallerOfYAndZ) {
 
 TEST(Mesher, Cylinder) {
   SpecimenConfig s;
-  s.shape = "cylinder";
+  s.shape = SpecimenShape::cylinder;
   s.diameter = 0.16;
   s.height = 0.32;
   const TetMesh m = mesh_specimen(s);
@@ -280,7 +280,7 @@ TEST(Mesher, DeterministicBoxAndCylinder) {
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.tets, b.tets);
   SpecimenConfig c;
-  c.shape = "cylinder";
+  c.shape = SpecimenShape::cylinder;
   const TetMesh x = mesh_specimen(c), y = mesh_specimen(c);
   EXPECT_EQ(x.nodes, y.nodes);
   EXPECT_EQ(x.tets, y.tets);
@@ -307,10 +307,8 @@ TEST(MesherRefuses, MissingFileAndShape) {
   EXPECT_CONTAINS(input_error([] { mesh_specimen(file("/nonexistent/part.geo")); }),
                   "specimen.file '/nonexistent/part.geo': cannot read the file");
   EXPECT_CONTAINS(input_error([] { mesh_specimen(file("")); }), "specimen.file");
-  SpecimenConfig s;
-  s.shape = "sphere";
-  EXPECT_CONTAINS(input_error([&] { mesh_specimen(s); }), "specimen.shape: unknown shape 'sphere'");
-  s.shape = "packing";
+  SpecimenConfig s;  // an unknown shape cannot reach the mesher: the input stage refuses the word
+  s.shape = SpecimenShape::packing;
   EXPECT_CONTAINS(input_error([&] { mesh_specimen(s); }), "specimen.shape");
 }
 
@@ -324,7 +322,7 @@ TEST(MesherRefuses, BadSizes) {
   EXPECT_CONTAINS(input_error([&] { mesh_specimen(s); }), "specimen.element_size");
   s.element_size = 1e-4;  // about 1.6e11 tets
   EXPECT_CONTAINS(input_error([&] { mesh_specimen(s); }), "specimen.element_size: an element size of 0.0001 m");
-  s.shape = "cylinder";
+  s.shape = SpecimenShape::cylinder;
   s.element_size.reset();
   s.diameter = -0.1;
   EXPECT_CONTAINS(input_error([&] { mesh_specimen(s); }), "specimen.diameter");

@@ -31,7 +31,7 @@ TEST(LawDriver, StreamsOneRowPerIncrementAfterTheRestingPair) {
 TEST(LawDriver, AnOverflowingForceStopsNamingTheStep) {
   // Compression by a tenth of the radii at a modulus no case file accepts: Kn * u overflows.
   LawCase law = stretch(1e308, -1e-3, 4);
-  law.link = "contact";
+  law.link = LawLink::contact;
   try {
     drive_law(law, [](const LawRow&) {});
     FAIL() << "expected a RunError";

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "assembly/fabric.hpp"
+#include "input/case.hpp"
 #include "lab/specimen.hpp"
 
 namespace cdem {
@@ -50,7 +51,7 @@ TEST(LabSpecimen, ReferenceBoxHasThePapersFigures) {
 
 TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
   Case c;
-  c.specimen.shape = "cylinder";
+  c.specimen.shape = SpecimenShape::cylinder;
   c.specimen.diameter = 0.06;
   c.specimen.height = 0.12;
   c.specimen.tets_per_width = 3;
@@ -80,7 +81,7 @@ TEST(LabSpecimen, CylinderPacksInsideItsRoundSurface) {
 
 Case holed_plate() {
   Case c;
-  c.specimen.shape = "mesh";
+  c.specimen.shape = SpecimenShape::mesh;
   c.specimen.file = std::string(CDEM_SOURCE_DIR) + "/examples/specimen_holed_plate.geo";
   c.specimen.element_size = 0.03;  // the hole's circumference, 0.19 m, gets at least 5 facets
   c.specimen.platen_thickness = 0.02;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "input/case.hpp"
 #include "lab/uniaxial_setup.hpp"
 #include "support/lattice_packing.hpp"
 
@@ -35,7 +36,7 @@ TEST(LabUniaxial, TensionTakesItsOwnRateAndFixedPlatensHoldLateralMotionAndRotat
   c.specimen.platen_thickness = 0.015;
   c.test.strain_rate = 0.1;
   c.test.strain_rate_tension = 0.02;
-  c.test.platen_lateral = "fixed";
+  c.test.platen_lateral = PlatenLateral::fixed;
   const Assembly a = small_prism(0.015);
   const double half_length = 0.5 * uniaxial_geometry(a, 0.015).net_length;
   Simulation comp = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression));

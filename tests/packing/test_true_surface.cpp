@@ -20,7 +20,7 @@ namespace {
 
 SpecimenConfig small_cylinder() {  // axis x from 0 to 0.12, radius 0.03
   SpecimenConfig s;
-  s.shape = "cylinder";
+  s.shape = SpecimenShape::cylinder;
   s.diameter = 0.06;
   s.height = 0.12;
   s.tets_per_width = 3;
@@ -29,7 +29,7 @@ SpecimenConfig small_cylinder() {  // axis x from 0 to 0.12, radius 0.03
 
 SpecimenConfig holed_plate() {  // 0.40 x 0.20 x 0.10 m, a hole of radius 0.03 along z through (0.20, 0.10)
   SpecimenConfig s;
-  s.shape = "mesh";
+  s.shape = SpecimenShape::mesh;
   s.file = std::string(CDEM_SOURCE_DIR) + "/examples/specimen_holed_plate.geo";
   s.element_size = 0.03;
   return s;

@@ -9,7 +9,7 @@
 #include "calibration/calibrate.hpp"
 #include "calibration/evaluator.hpp"
 #include "core/floating_point.hpp"
-#include "io/case_writer.hpp"
+#include "input/case_writer.hpp"
 #include "lab/uniaxial_test.hpp"
 
 namespace cdem {

@@ -19,7 +19,7 @@
 #pragma GCC diagnostic pop
 
 #include "core/floating_point.hpp"
-#include "io/case.hpp"
+#include "input/case.hpp"
 #include "lab/measurements.hpp"
 #include "lab/specimen.hpp"
 #include "laws/cohesive_mtl_model.hpp"
@@ -93,7 +93,7 @@ double damaged_band_width(const LabRun& r) {
 
 TEST(UniaxialPhysics, CompressionPeaksThenSoftensPastHalfThePeak) {
   const LabRun& r = run(TestKind::compression);
-  EXPECT_EQ(r.result.stop_reason, "post_peak");
+  EXPECT_EQ(r.result.stop_reason, StopReason::post_peak);
   ASSERT_TRUE(r.result.ductility_D05.has_value());
   EXPECT_GT(r.result.peak_strain, 1e-3);  // well past the elastic window
   EXPECT_LT(r.curve.back().stress_axial, 0.3 * r.result.peak_stress);
@@ -117,7 +117,7 @@ TEST(UniaxialPhysics, TensionIsBrittleAndHardlyChangedByTheMtl) {
   const LabRun& with = run(TestKind::tension);
   const LabRun& without = run(TestKind::tension, no_mtl);
   const LabRun& compression = run(TestKind::compression);
-  EXPECT_EQ(with.result.stop_reason, "post_peak");
+  EXPECT_EQ(with.result.stop_reason, StopReason::post_peak);
   EXPECT_NEAR(with.result.peak_stress / without.result.peak_stress, 1.0, 0.05);
   // Brittle: the stress halves within a strain small against the peak strain and the compressive D0.5.
   EXPECT_LT(half_peak_span(with), 0.3 * with.result.peak_strain);

@@ -25,7 +25,7 @@ InteractionHistory slide_contact(double skin, int steps) {
   Simulation sim(std::move(p), InteractionList{}, m, o, {fixed, moving});
   sim.run(static_cast<std::uint64_t>(steps));
   EXPECT_EQ(sim.contacts_created(), 1u);
-  return sim.contacts().history<CohesiveMtlModel>(0);
+  return sim.candidates().history<CohesiveMtlModel>(0);
 }
 
 TEST(SolverContacts, HistorySurvivesVerletRebuilds) {
@@ -51,7 +51,7 @@ TEST(SolverContacts, LinkedPairsAreNeverContacts) {
   moving.velocity = {-1e-3, 0, 0};
   Simulation sim(std::move(p), std::move(links), m, SolverOptions{}, {fixed, moving});
   sim.run(500);
-  EXPECT_EQ(sim.contacts().size(), 0u);
+  EXPECT_EQ(sim.candidates().size(), 0u);
   EXPECT_EQ(sim.contacts_created(), 0u);
   EXPECT_EQ(sim.links().history<CohesiveMtlModel>(0).state, InteractionState::intact);
 }

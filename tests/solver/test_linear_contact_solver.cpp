@@ -72,7 +72,7 @@ TEST(LinearContactSolver, RefusesAnotherModelsSnapshot) {
   p.add({2 * r, 0, 0}, r, rho);
   Simulation cohesive(std::move(p), InteractionList{}, Material{}, SolverOptions{});
   for (int i = 0; i < 10; ++i) linear.step();  // a contact exists in its list
-  ASSERT_GT(linear.contacts().size(), 0u);
+  ASSERT_GT(linear.candidates().size(), 0u);
   EXPECT_THROW(cohesive.restore(linear.snapshot()), InputError);
 }
 

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "io/case.hpp"
-#include "io/yaml_schema.hpp"
-#include "yaml_test_files.hpp"
+#include "input/case.hpp"
+#include "input/yaml_schema.hpp"
+#include "io/yaml_test_files.hpp"
 
 namespace cdem {
 namespace {
@@ -34,13 +34,13 @@ TEST(CaseLoader, EmptySectionGivesTheDefaults) {
   const Case c = load_case(file);
   const Case d;
   EXPECT_EQ(c.file, file);
-  EXPECT_EQ(c.specimen.shape, "box");
+  EXPECT_EQ(c.specimen.shape, SpecimenShape::box);
   EXPECT_EQ(c.specimen.size, d.specimen.size);
   EXPECT_EQ(c.specimen.file, "");
   EXPECT_FALSE(c.specimen.element_size.has_value());
   EXPECT_EQ(c.specimen.seed, 1u);
   EXPECT_EQ(c.specimen.target_compactness, 0.615);  // the paper's reference specimen
-  EXPECT_EQ(c.specimen.coordination_over, "interior");
+  EXPECT_EQ(c.specimen.coordination_over, CoordinationCount::interior);
   EXPECT_FALSE(c.test.strain_rate_elastic.has_value());
   EXPECT_DOUBLE_EQ(c.material.young_modulus, d.material.young_modulus);
   EXPECT_DOUBLE_EQ(c.material.poisson_ratio, d.material.poisson_ratio);
@@ -97,7 +97,7 @@ output:
 solver: {local_damping: 0.1, time_step_safety: 0.5, verlet_skin: 0.2}
 )");
   const Case c = load_case(file);
-  EXPECT_EQ(c.specimen.shape, "cylinder");
+  EXPECT_EQ(c.specimen.shape, SpecimenShape::cylinder);
   EXPECT_DOUBLE_EQ(c.specimen.diameter, 0.11);
   EXPECT_DOUBLE_EQ(c.specimen.height, 0.22);
   EXPECT_DOUBLE_EQ(c.specimen.tets_per_width, 6);

@@ -1,4 +1,4 @@
-#include "io/yaml_schema.hpp"
+#include "input/yaml_schema.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 
 namespace cdem::yaml {
 
@@ -48,7 +49,7 @@ bool parse_double(const YAML::Node& v, double& out) {
   return v.IsScalar() && parse_whole(unsigned_text(v.Scalar()), out) && std::isfinite(out);
 }
 
-std::string join(std::initializer_list<std::string_view> words, std::string_view sep) {
+std::string join(std::span<const std::string_view> words, std::string_view sep) {
   std::string s;
   for (const auto w : words) {
     if (!s.empty()) s += sep;
@@ -130,19 +131,11 @@ YAML::Mark mark_of(const YAML::Node& v) { return v.IsDefined() ? v.Mark() : YAML
 
 Document::Document(const std::string& path, std::string_view kind, const std::vector<std::string>& overrides)
     : file_(path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(fmt::format("cannot open {} file '{}': {}", kind, path, std::strerror(EISDIR)));
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno != 0 ? errno : ENOENT;
-    throw InputError(fmt::format("cannot open {} file '{}': {}", kind, path, std::strerror(err)));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  if (const std::string why = try_read_file(path, text); !why.empty())
+    throw InputError(fmt::format("cannot open {} file '{}': {}", kind, path, why));
   try {
-    root_ = YAML::Load(text.str());
+    root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {}", path, e.mark.line + 1, e.msg));
   }
@@ -305,7 +298,7 @@ double Map::number(const YAML::Node& v, const std::string& path, const Range& ra
   return x;
 }
 
-std::string Map::word(const YAML::Node& v, const std::string& path, std::initializer_list<std::string_view> choices,
+std::string Map::word(const YAML::Node& v, const std::string& path, std::span<const std::string_view> choices,
                       const YAML::Mark& at) const {
   const std::string expected = choices.size() == 0 ? "a string" : "one of " + join(choices, "|");
   if (!present(v) || !v.IsScalar()) doc_->fail(at, path, fmt::format("expected {}, got {}", expected, describe(v)));
@@ -400,6 +393,10 @@ bool Map::get(const char* key, Vec3& out, const Range& range) {
 }
 
 bool Map::get(const char* key, std::string& out, std::initializer_list<std::string_view> choices) {
+  return get(key, out, std::span<const std::string_view>(choices.begin(), choices.size()));
+}
+
+bool Map::get(const char* key, std::string& out, std::span<const std::string_view> choices) {
   const YAML::Node v = value(key);
   if (!v.IsDefined()) return false;
   out = word(v, path_of(key), choices, where(key));
@@ -410,15 +407,16 @@ bool Map::get(const char* key, std::vector<std::string>& out, std::initializer_l
   const YAML::Node v = value(key);
   if (!v.IsDefined()) return false;
   if (present(v) && v.IsScalar()) {
-    out = {word(v, path_of(key), choices, where(key))};
+    out = {word(v, path_of(key), {choices.begin(), choices.size()}, where(key))};
     return true;
   }
   if (!v.IsSequence() || v.size() == 0)
-    fail(key, fmt::format("expected one of {} or a non-empty list of them, got {}", join(choices, "|"), describe(v)));
+    fail(key, fmt::format("expected one of {} or a non-empty list of them, got {}",
+                          join({choices.begin(), choices.size()}, "|"), describe(v)));
   std::vector<std::string> words;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string path = fmt::format("{}[{}]", path_of(key), i);
-    std::string w = word(v[i], path, choices, where(v[i]));
+    std::string w = word(v[i], path, {choices.begin(), choices.size()}, where(v[i]));
     if (std::find(words.begin(), words.end(), w) != words.end())
       doc_->fail(where(v[i]), path, fmt::format("'{}' is listed twice", w));
     words.push_back(std::move(w));

@@ -1,4 +1,4 @@
-#include "io/material_section.hpp"
+#include "input/material_section.hpp"
 
 #include <string>
 

@@ -15,6 +15,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
 namespace cdem::yaml {
@@ -111,6 +112,15 @@ class Map {
   bool get(const char* key, Vec3& out, const Range& range = Range::any());
   // A string; when `choices` is not empty it must be one of them.
   bool get(const char* key, std::string& out, std::initializer_list<std::string_view> choices = {});
+  bool get(const char* key, std::string& out, std::span<const std::string_view> choices);
+  // An enumeration, by its names (core/enum_names.hpp).
+  template <NamedEnum E>
+  bool get(const char* key, E& out) {
+    std::string w;
+    if (!get(key, w, std::span<const std::string_view>(EnumNames<E>::names))) return false;
+    out = *enum_from_name<E>(w);
+    return true;
+  }
   // One word or a non-empty list of distinct words, each one of `choices`.
   bool get(const char* key, std::vector<std::string>& out, std::initializer_list<std::string_view> choices);
 
@@ -125,7 +135,7 @@ class Map {
   YAML::Mark where(const YAML::Node& v) const;  // v's line, or this map's when v is null
   YAML::Mark where(const char* key) const;      // the value's line, or the key's when it is null
   double number(const YAML::Node& v, const std::string& path, const Range& range, const YAML::Mark& at) const;
-  std::string word(const YAML::Node& v, const std::string& path, std::initializer_list<std::string_view> choices,
+  std::string word(const YAML::Node& v, const std::string& path, std::span<const std::string_view> choices,
                    const YAML::Mark& at) const;
 
   const Document* doc_;

@@ -1,6 +1,6 @@
 // The `material:` section, the same in a case file and a law file (docs/design.md "Case file").
 #pragma once
-#include "io/yaml_schema.hpp"
+#include "input/yaml_schema.hpp"
 #include "laws/material.hpp"
 
 namespace cdem {

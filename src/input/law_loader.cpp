@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "io/case.hpp"
-#include "io/material_section.hpp"
-#include "io/yaml_schema.hpp"
+#include "input/case.hpp"
+#include "input/material_section.hpp"
+#include "input/yaml_schema.hpp"
 
 namespace cdem {
 
@@ -38,7 +38,7 @@ void read_pair(yaml::Map m, LawCase& law) {
   m.get("radius_a", law.radius_a, Range::gt(0));
   m.get("radius_b", law.radius_b, Range::gt(0));
   m.get("gap", law.gap);
-  m.get("link", law.link, {"cohesive", "contact"});
+  m.get("link", law.link);
   m.done();
   const double min_gap = -std::min(law.radius_a, law.radius_b);
   if (!(law.gap > min_gap))

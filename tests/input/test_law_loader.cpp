@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/case.hpp"
-#include "yaml_test_files.hpp"
+#include "input/case.hpp"
+#include "io/yaml_test_files.hpp"
 
 namespace cdem {
 namespace {
@@ -28,7 +28,7 @@ TEST(LawLoader, DefaultsWithAOneSegmentPath) {
   EXPECT_DOUBLE_EQ(law.radius_a, d.radius_a);
   EXPECT_DOUBLE_EQ(law.radius_b, d.radius_b);
   EXPECT_DOUBLE_EQ(law.gap, 0);
-  EXPECT_EQ(law.link, "cohesive");
+  EXPECT_EQ(law.link, LawLink::cohesive);
   EXPECT_DOUBLE_EQ(law.material.young_modulus, d.material.young_modulus);
   EXPECT_DOUBLE_EQ(law.material.micro_macro.alpha, 4.4);
   ASSERT_EQ(law.path.size(), 1u);
@@ -57,7 +57,7 @@ path:
   EXPECT_DOUBLE_EQ(law.radius_a, 0.006);
   EXPECT_DOUBLE_EQ(law.radius_b, 0.004);
   EXPECT_DOUBLE_EQ(law.gap, 2.0e-4);
-  EXPECT_EQ(law.link, "contact");
+  EXPECT_EQ(law.link, LawLink::contact);
   EXPECT_DOUBLE_EQ(law.material.young_modulus, 20e9);
   EXPECT_FALSE(law.material.mtl.enabled);
   EXPECT_EQ(law.material.mtl.frame, RollingFrame::paper_literal);
@@ -200,7 +200,7 @@ TEST(LawLoader, Overrides) {
   const std::string file =
       dir.write("law.yaml", "pair: {link: cohesive}\npath:\n  - {translate_b: [1, 0, 0], steps: 2}\n");
   const LawCase law = load_law_case(file, {"pair.link=contact", "pair.gap=1e-4", "material.mtl.enabled=false"});
-  EXPECT_EQ(law.link, "contact");
+  EXPECT_EQ(law.link, LawLink::contact);
   EXPECT_DOUBLE_EQ(law.gap, 1e-4);
   EXPECT_DOUBLE_EQ(law.material.micro_macro.alpha, 4.24);
 

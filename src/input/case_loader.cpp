@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "io/case.hpp"
-#include "io/material_section.hpp"
-#include "io/yaml_schema.hpp"
+#include "input/case.hpp"
+#include "input/material_section.hpp"
+#include "input/yaml_schema.hpp"
 
 namespace cdem {
 
@@ -25,15 +25,15 @@ std::string resolve(const std::string& case_file, const std::string& file) {
 // Keys that the shape does not use: refused rather than silently ignored.
 void refuse_unused_keys(yaml::Map& m, const SpecimenConfig& s) {
   std::vector<const char*> unused;
-  if (s.shape != "box") unused.push_back("size");
-  if (s.shape != "cylinder") {
+  if (s.shape != SpecimenShape::box) unused.push_back("size");
+  if (s.shape != SpecimenShape::cylinder) {
     unused.push_back("diameter");
     unused.push_back("height");
   }
-  if (s.shape == "packing")  // the spheres are given: nothing is meshed or packed
+  if (s.shape == SpecimenShape::packing)  // the spheres are given: nothing is meshed or packed
     for (const char* k : {"tets_per_width", "element_size", "radius_ratio", "target_compactness"})
       unused.push_back(k);
-  if (s.shape != "mesh" && s.shape != "packing") unused.push_back("file");
+  if (s.shape != SpecimenShape::mesh && s.shape != SpecimenShape::packing) unused.push_back("file");
   for (const char* k : unused)
     if (m.has(k)) m.fail(k, fmt::format("does not apply to shape {}: remove the key", s.shape));
 }
@@ -41,7 +41,7 @@ void refuse_unused_keys(yaml::Map& m, const SpecimenConfig& s) {
 SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   SpecimenConfig s;
   const Range length = Range::in("(]", 0, 1e3).in_units("m");
-  m.get("shape", s.shape, {"box", "cylinder", "mesh", "packing"});
+  m.get("shape", s.shape);
   m.get("size", s.size, length);
   m.get("diameter", s.diameter, length);
   m.get("height", s.height, length);
@@ -51,9 +51,9 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   }
   m.get("tets_per_width", s.tets_per_width, Range::in("[]", 1, 1000));
   m.get("element_size", s.element_size, length);
-  if (m.get("box_mesh", s.box_mesh, {"structured", "unstructured"}) && s.shape != "box")
+  if (m.get("box_mesh", s.box_mesh) && s.shape != SpecimenShape::box)
     m.fail("box_mesh", fmt::format("applies to shape box only (this specimen's shape is {}): remove the key", s.shape));
-  if (m.get("mesh_jitter", s.mesh_jitter, Range::in("[]", 0, 0.15)) && (s.shape != "box" || s.box_mesh != "structured"))
+  if (m.get("mesh_jitter", s.mesh_jitter, Range::in("[]", 0, 0.15)) && (s.shape != SpecimenShape::box || s.box_mesh != BoxMesh::structured))
     m.fail("mesh_jitter", "applies to the structured box mesh only (shape: box, box_mesh: structured): remove the key");
   // rmax / rmin: the paper's 3; a wide ratio fills the voids with ever smaller DEs (the count grows
   // as the cube of the ratio) and the time step shrinks with rmin.
@@ -61,15 +61,15 @@ SpecimenConfig read_specimen(yaml::Map m, const std::string& case_file) {
   m.get("target_compactness", s.target_compactness, Range::in("[)", 0, 1));
   m.get("platen_thickness", s.platen_thickness, Range::in("[)", 0, 1e3).in_units("m"));
   m.get("coordination", s.coordination, Range::in("(]", 0, 30));
-  m.get("coordination_over", s.coordination_over, {"interior", "all"});
-  m.get("skin", s.skin, {"bare", "linked"});
+  m.get("coordination_over", s.coordination_over);
+  m.get("skin", s.skin);
   m.get("seed", s.seed);
   m.get("max_particles", s.max_particles, Range::ge(2));
   m.done();
   refuse_unused_keys(m, s);
 
-  if (s.shape == "mesh" || s.shape == "packing") {
-    const char* what = s.shape == "mesh" ? "a Gmsh mesh or geometry file" : "a CSV file of x,y,z,r";
+  if (s.shape == SpecimenShape::mesh || s.shape == SpecimenShape::packing) {
+    const char* what = s.shape == SpecimenShape::mesh ? "a Gmsh mesh or geometry file" : "a CSV file of x,y,z,r";
     if (s.file.empty()) m.fail("file", fmt::format("missing: shape {} needs {}", s.shape, what));
     std::error_code ec;
     if (!std::filesystem::is_regular_file(s.file, ec))
@@ -89,7 +89,7 @@ TestConfig read_test(yaml::Map m) {
   m.get("strain_rate_elastic", t.strain_rate_elastic, rate);
   m.get("ramp_strain", t.ramp_strain, Range::in("[)", 0, 1));
   m.get("initial_velocity_field", t.initial_velocity_field);
-  m.get("platen_lateral", t.platen_lateral, {"free", "fixed"});
+  m.get("platen_lateral", t.platen_lateral);
   m.get("elastic_max_strain", t.elastic_max_strain, Range::in("(]", 0, 0.01));  // elastic: far below any peak
   m.get("elastic_window", t.elastic_window, Range::in("[]", 0, 1));
   m.get("elastic_test_window", t.elastic_test_window, Range::in("[]", 0, 1));

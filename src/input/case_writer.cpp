@@ -1,11 +1,11 @@
-#include "io/case_writer.hpp"
+#include "input/case_writer.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <sstream>
 
-#include "io/yaml_schema.hpp"
+#include "input/yaml_schema.hpp"
 
 namespace cdem {
 
