@@ -49,21 +49,54 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # mul_add), so that their eight-at-once instantiation rounds exactly as the scalar one.
 add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 
-# One library holds every stage; the folders under src/ are the stages (docs/design.md).
-file(GLOB_RECURSE CDEM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CDEM_SOURCES EXCLUDE REGEX "src/app/main.cpp$")
-add_library(cdem_core STATIC ${CDEM_SOURCES})
-target_include_directories(cdem_core PUBLIC src)
+# One static library per stage, the folders under src/ (docs/design.md "Data flow"). A stage sees
+# only its own headers and those of the stages it builds on: its include folder holds links to
+# those folders alone, so an include of a later stage does not compile.
+set(CDEM_STAGES core geometry packing io assembly laws solver lab input calibration app)
+set(CDEM_USES_core)
+set(CDEM_USES_geometry core)
+set(CDEM_USES_packing core geometry)
+set(CDEM_USES_io core packing)
+set(CDEM_USES_assembly core geometry packing)
+set(CDEM_USES_laws core)
+set(CDEM_USES_solver core laws)
+set(CDEM_USES_lab core geometry packing io assembly laws solver)
+set(CDEM_USES_input core geometry laws lab)
+set(CDEM_USES_calibration core input io lab laws)
+set(CDEM_USES_app core io lab input calibration)
+foreach(stage IN LISTS CDEM_STAGES)
+  set(include_dir ${CMAKE_BINARY_DIR}/stage-include/${stage})
+  file(MAKE_DIRECTORY ${include_dir})
+  foreach(seen IN LISTS CDEM_USES_${stage} stage)  # `stage` holds this stage's name
+    if(NOT EXISTS ${include_dir}/${seen})
+      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${seen} ${include_dir}/${seen} SYMBOLIC)
+    endif()
+  endforeach()
+  file(GLOB stage_sources CONFIGURE_DEPENDS src/${stage}/*.cpp)
+  list(FILTER stage_sources EXCLUDE REGEX "src/app/main.cpp$")
+  add_library(cdem_${stage} STATIC ${stage_sources})
+  target_include_directories(cdem_${stage} PUBLIC ${include_dir})
+  foreach(used IN LISTS CDEM_USES_${stage})
+    target_link_libraries(cdem_${stage} PUBLIC cdem_${used})
+  endforeach()
+endforeach()
+target_compile_definitions(cdem_core PUBLIC CDEM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(cdem_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen)
+target_include_directories(cdem_geometry SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+target_link_libraries(cdem_geometry PUBLIC ${GMSH_LIBRARY})
+target_link_libraries(cdem_packing PRIVATE CGAL::CGAL)  # packing/delaunay.cpp; brings GMP/MPFR and -frounding-math
+target_link_libraries(cdem_lab PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(cdem_input PUBLIC yaml-cpp)
+target_link_libraries(cdem_app PUBLIC CLI11::CLI11)
 # CDEM_SCRIPTS_DIR: the source tree's scripts (scripts/plot_curve.py draws curve.png), which a program
 # run from its build tree uses; an installed one uses its own copy (CDEM_SCRIPTS_RELATIVE below).
-target_compile_definitions(cdem_core PUBLIC CDEM_VERSION="${PROJECT_VERSION}" CDEM_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
-target_link_libraries(cdem_core PUBLIC OpenMP::OpenMP_CXX yaml-cpp fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen)
-target_link_libraries(cdem_core PRIVATE CGAL::CGAL)  # for src/packing/delaunay.cpp; brings GMP/MPFR and -frounding-math
-target_include_directories(cdem_core SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
-target_link_libraries(cdem_core PUBLIC ${GMSH_LIBRARY})
+target_compile_definitions(cdem_io PRIVATE CDEM_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
+# Every stage: what the tests, the benchmarks and the program link.
+add_library(cdem_core_all INTERFACE)
+target_link_libraries(cdem_core_all INTERFACE cdem_app)
 
 add_executable(cdem src/app/main.cpp)
-target_link_libraries(cdem PRIVATE cdem_core)
+target_link_libraries(cdem PRIVATE cdem_app)
 set_target_properties(cdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Install (`cmake --install build --prefix P`): the program in P/bin; the scripts it runs (the plots
@@ -78,22 +111,37 @@ install(DIRECTORY docs/ DESTINATION ${CDEM_INSTALL_DATADIR}/docs)
 install(FILES README.md DESTINATION ${CDEM_INSTALL_DATADIR})
 # The installed program finds its scripts relative to itself (io/plot.hpp find_scripts_dir).
 file(RELATIVE_PATH CDEM_SCRIPTS_RELATIVE "/${CMAKE_INSTALL_BINDIR}" "/${CDEM_INSTALL_DATADIR}/scripts")
-target_compile_definitions(cdem_core PUBLIC CDEM_SCRIPTS_RELATIVE="${CDEM_SCRIPTS_RELATIVE}")
+target_compile_definitions(cdem_io PRIVATE CDEM_SCRIPTS_RELATIVE="${CDEM_SCRIPTS_RELATIVE}")
 
 if(CDEM_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE CDEM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  list(FILTER CDEM_TEST_SOURCES EXCLUDE REGEX "tests/stages/")  # compiled alone (StageBoundaries)
   list(FILTER CDEM_TEST_SOURCES EXCLUDE REGEX "tests/physics/")
   list(FILTER CDEM_TEST_SOURCES EXCLUDE REGEX "tests/fuzz/")  # libFuzzer mains (CDEM_FUZZ)
   add_executable(cdem_tests ${CDEM_TEST_SOURCES})
   target_include_directories(cdem_tests PRIVATE tests)
-  target_link_libraries(cdem_tests PRIVATE cdem_core GTest::gmock GTest::gtest_main)
+  target_link_libraries(cdem_tests PRIVATE cdem_core_all GTest::gmock GTest::gtest_main)
   target_compile_definitions(cdem_tests PRIVATE
     CDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CDEM_BINARY="$<TARGET_FILE:cdem>")
   add_dependencies(cdem_tests cdem)
   gtest_discover_tests(cdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+  # The stage boundaries hold: a header of a later stage is out of reach (each probe also compiles
+  # where it may, so that a failure means the boundary and nothing else).
+  foreach(probe "particles;solver;laws" "case;input;lab")
+    list(GET probe 0 file)
+    list(GET probe 1 allowed)
+    list(GET probe 2 earlier)
+    foreach(stage ${allowed} ${earlier})
+      add_test(NAME StageBoundaries.${file}_from_${stage}
+               COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_BINARY_DIR}/stage-include/${stage}
+                       ${CMAKE_SOURCE_DIR}/tests/stages/includes_${file}.cpp)
+    endforeach()
+    set_tests_properties(StageBoundaries.${file}_from_${earlier} PROPERTIES WILL_FAIL TRUE)
+  endforeach()
 
   # The virtual-lab physics on small specimens (README "Tests"): one process, so that the runs its
   # tests share are done once; two threads (results do not depend on the count). Label `physics`:
@@ -102,7 +150,7 @@ if(CDEM_TESTS)
     file(GLOB CDEM_PHYSICS_SOURCES CONFIGURE_DEPENDS tests/physics/*.cpp)
     add_executable(cdem_physics_tests ${CDEM_PHYSICS_SOURCES})
     target_include_directories(cdem_physics_tests PRIVATE tests)
-    target_link_libraries(cdem_physics_tests PRIVATE cdem_core GTest::gtest_main)
+    target_link_libraries(cdem_physics_tests PRIVATE cdem_core_all GTest::gtest_main)
     target_compile_definitions(cdem_physics_tests PRIVATE CDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_test(NAME physics COMMAND cdem_physics_tests)
     set_tests_properties(physics PROPERTIES LABELS physics TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=2")
@@ -115,7 +163,7 @@ if(CDEM_BENCHMARKS)
   if(CDEM_BENCH_SOURCES)
     add_executable(cdem_microbench ${CDEM_BENCH_SOURCES})
     target_include_directories(cdem_microbench PRIVATE tests)  # the test packings (tests/support)
-    target_link_libraries(cdem_microbench PRIVATE cdem_core benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(cdem_microbench PRIVATE cdem_core_all benchmark::benchmark benchmark::benchmark_main)
   endif()
 endif()
 
