@@ -23,6 +23,7 @@
 #include "lab/checkpoint.hpp"
 #include "lab/specimen.hpp"
 #include "lab/test_outputs.hpp"
+#include "lab/test_runner.hpp"
 #include "lab/uniaxial_test.hpp"
 
 namespace cdem {
@@ -33,131 +34,6 @@ namespace {
 // continuation needs all of them).
 std::uint64_t case_fingerprint(const RunRequest& o, const Case& c, TestKind kind) {
   return fingerprint_of(case_identity(o.file, o.overrides, c) + fmt::format("\ntest {}", to_string(kind)));
-}
-
-// The outputs a test rewrites at each checkpoint and at its end.
-void write_curves(const std::string& dir, const UniaxialTest& test) {
-  write_file_atomically(dir + "/curve.csv", curve_csv(test.curve()));
-  write_file_atomically(dir + "/monitor.csv", monitor_csv(test.curve()));
-}
-
-// The files a test writes into its folder, so that a new run there leaves none of an earlier one's.
-void remove_test_outputs(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
-    const std::string n = it->path().filename().string();
-    const bool snapshot = n.rfind("damage_", 0) == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".vtu") == 0;
-    if (snapshot || n == "damage.pvd" || n == "curve.csv" || n == "monitor.csv" || n == "curve.png" ||
-        n == "result.json" || n == "checkpoint.bin") {
-      std::error_code rm;
-      fs::remove(it->path(), rm);
-    }
-  }
-}
-
-// A finished test's result.json, or nothing when it belongs to another case.
-std::optional<nlohmann::ordered_json> finished_result(const std::string& path, std::uint64_t fingerprint) {
-  nlohmann::ordered_json done;
-  try {
-    done = nlohmann::ordered_json::parse(read_file(path));
-    if (done.value("fingerprint", std::string()) != fmt::format("{:016x}", fingerprint)) return std::nullopt;
-    return done.at("result");
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: unreadable result of a finished test ({}): delete it to run the test again, or "
-                                 "rerun without --resume", path, e.what()));
-  }
-}
-
-// Runs (or resumes, or reuses) one test; returns its summary object.
-nlohmann::ordered_json run_test(const RunRequest& o, const Case& c, const Assembly& a, TestKind kind,
-                                std::uint64_t& steps_left, bool& interrupted) {
-  const std::string name = to_string(kind), dir = o.out_dir + "/" + name;
-  const std::string result_path = dir + "/result.json", checkpoint_path = dir + "/checkpoint.bin";
-  const std::uint64_t fingerprint = case_fingerprint(o, c, kind);
-  ensure_directory(dir);
-  if (o.resume && std::filesystem::exists(result_path)) {
-    if (auto done = finished_result(result_path, fingerprint)) {
-      fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
-      return *done;
-    }
-  }
-
-  UniaxialTest test(a, c, kind);
-  double wall_before = 0;
-  if (o.resume && !std::filesystem::exists(checkpoint_path))
-    fmt::print(stderr, "{}: --resume: nothing to resume (no {}): the test starts from the beginning\n", name,
-               checkpoint_path);
-  if (o.resume && std::filesystem::exists(checkpoint_path)) {
-    const CheckpointContents saved = read_checkpoint(checkpoint_path, test.simulation(), fingerprint);
-    const auto state = nlohmann::json::parse(saved.lab_state);
-    test.restore_lab_state(state.at("test"));
-    wall_before = state.at("wall_seconds");
-    fmt::print(stderr, "{}: resumed from {} at step {} (strain {:.4g})\n", name, checkpoint_path,
-               test.simulation().steps(), test.platen_strain());
-  }
-
-  RunTimer timer;
-  ProgressReporter progress(name, c.output.progress_every_seconds, o.quiet);
-  UniaxialTest::Hooks hooks;
-  hooks.row = [&](const UniaxialTest& t, const CurveRow& row) { progress.row(t, row); };
-  hooks.snapshot = [&](UniaxialTest& t, double) {
-    const auto t0 = Clock::now();
-    write_snapshot(dir, t);
-    timer.output += seconds_since(t0);
-  };
-  auto checkpoint = [&] {
-    const auto t0 = Clock::now();
-    write_curves(dir, test);
-    const nlohmann::json state = {{"test", test.lab_state()}, {"wall_seconds", wall_before + timer.total()}};
-    write_checkpoint(checkpoint_path, test.simulation(), state.dump(), fingerprint);
-    timer.checkpoint += seconds_since(t0);
-  };
-
-  const double every = c.output.checkpoint_every_seconds;
-  auto last_checkpoint = Clock::now();
-  constexpr std::uint64_t chunk = 200;  // steps between two looks at the clock
-  while (true) {
-    if (o.stop_after_steps > 0 && steps_left == 0) {
-      checkpoint();
-      fmt::print(stderr, "{}: stopped after the requested steps at step {}; checkpoint {} (continue with --resume)\n",
-                 name, test.simulation().steps(), checkpoint_path);
-      interrupted = true;
-      return {};
-    }
-    const std::uint64_t n = o.stop_after_steps > 0 ? std::min(chunk, steps_left) : chunk;
-    const std::uint64_t before = test.simulation().steps();
-    const bool finished = test.advance(n, hooks);
-    if (o.stop_after_steps > 0) steps_left -= std::min(steps_left, test.simulation().steps() - before);
-    if (finished) break;
-    if (const int sig = interrupt_signal()) {
-      checkpoint();
-      throw Interrupted(sig, fmt::format("{}: interrupted by {} at step {}; checkpoint {} (continue with the same "
-                                         "command and --resume)",
-                                         name, sig == SIGINT ? "SIGINT" : "SIGTERM", test.simulation().steps(),
-                                         checkpoint_path));
-    }
-    if (every > 0 && seconds_since(last_checkpoint) >= every) {
-      checkpoint();
-      last_checkpoint = Clock::now();
-    }
-  }
-
-  auto t0 = Clock::now();
-  write_curves(dir, test);
-  std::string message;
-  const std::string script = plot_curve_script();
-  if (!plot_curves(script, dir + "/curve.png", {{dir + "/curve.csv", name}}, message))
-    fmt::print(stderr, "{}: warning: {}\n", name, message);
-  timer.output += seconds_since(t0);
-  const TestResult r = test.result();
-  auto j = result_json(r, wall_before + timer.total());
-  write_file_atomically(result_path,
-                        nlohmann::ordered_json{{"fingerprint", fmt::format("{:016x}", fingerprint)}, {"result", j}}
-                                .dump(2) + "\n");
-  std::filesystem::remove(checkpoint_path);
-  print_test_end(name, r, test.simulation().phase_times(), timer, o.quiet);
-  return j;
 }
 
 }  // namespace
@@ -213,7 +89,20 @@ RunOutcome run_case(const RunRequest& o) {
     }
   std::uint64_t steps_left = o.stop_after_steps;
   for (TestKind kind : kinds) {
-    auto j = run_test(o, c, a, kind, steps_left, outcome.interrupted);
+    const std::string name = to_string(kind);
+    ProgressReporter progress(name, c.output.progress_every_seconds, o.quiet);
+    TestRunOptions t;
+    t.dir = o.out_dir + "/" + name;
+    t.fingerprint = case_fingerprint(o, c, kind);
+    t.resume = o.resume;
+    t.steps_left = o.stop_after_steps > 0 ? &steps_left : nullptr;
+    t.on_row = [&](const UniaxialTest& test, const CurveRow& row) { progress.row(test, row); };
+    t.on_end = [&](const TestResult& r, const PhaseTimes& phases, const RunTimer& timer) {
+      print_test_end(name, r, phases, timer, o.quiet);
+    };
+    TestRunOutcome run = run_test(t, c, a, kind);
+    auto j = std::move(run.result);
+    outcome.interrupted = run.stopped;
     if (outcome.interrupted) {
       summary = nlohmann::ordered_json();
       return outcome;

@@ -7,15 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "input/case.hpp"
+#include "lab/test_runner.hpp"
 #include "lab/uniaxial_test.hpp"
 
 namespace cdem {
-
-struct RunTimer {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double output = 0, checkpoint = 0;  // seconds spent writing files
-  double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
-};
 
 class ProgressReporter {
  public:
