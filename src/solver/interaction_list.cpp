@@ -34,6 +34,16 @@ void InteractionList::add_pair(std::uint32_t ia, std::uint32_t ib) {
   for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
 }
 
+void InteractionList::reserve(std::size_t m) {
+  a.reserve(m);
+  b.reserve(m);
+  const std::size_t blocks = link_blocks(m);
+  constant_blocks.reserve(blocks * layout.constants * kLanes);
+  history_values.reserve(blocks * layout.values * kLanes);
+  history_flags.reserve(blocks * layout.flags * kLanes);
+  for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->data.reserve(blocks * 3 * kLanes);
+}
+
 void InteractionList::append(const InteractionList& from, std::size_t k) {
   use_layout(from.layout);
   add_pair(from.a[k], from.b[k]);

@@ -81,6 +81,7 @@ struct InteractionList {
 
   // A new interaction at the end, its constants and history zero, and its actions.
   void add_pair(std::uint32_t ia, std::uint32_t ib);
+  void reserve(std::size_t m);  // room for m interactions
   // Interaction k of `from` (a list of the same layout) at the end: its constants and history
   // copied, its actions zero.
   void append(const InteractionList& from, std::size_t k);

@@ -145,6 +145,7 @@ bool Simulation::verlet_needs_rebuild() const {
 void Simulation::rebuild_candidates() {
   const auto pairs = sphere_pairs_within(particles_.position, particles_.radius, 1.0, options_.verlet_skin);
   InteractionList next(model_->layout());
+  next.reserve(pairs.size());
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
   for (const SpherePair& p : pairs) {
     if (linked(link_adjacency_, links_, p.a, p.b)) continue;
