@@ -129,6 +129,9 @@ if(CDEM_TESTS)
   add_dependencies(cdem_tests cdem)
   gtest_discover_tests(cdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+  add_test(NAME Install.RunsTheExamplesFromAnyFolder
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/install_test.sh ${CMAKE_BINARY_DIR})
+
   # The stage boundaries hold: a header of a later stage is out of reach (each probe also compiles
   # where it may, so that a failure means the boundary and nothing else).
   foreach(probe "particles;solver;laws" "case;input;lab")
