@@ -43,6 +43,7 @@ std::optional<double> optional_number(const nlohmann::json& j, const char* key) 
 
 nlohmann::ordered_json material_json(const Material& m) {
   nlohmann::ordered_json j;
+  j["model"] = m.model;
   j["young_modulus"] = m.young_modulus;
   j["poisson_ratio"] = m.poisson_ratio;
   j["density"] = m.density;

@@ -17,10 +17,12 @@ std::string try_read_file(const std::string& path, std::string& bytes) {
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::strerror(errno != 0 ? errno : ENOENT);
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return ec.message();
-  bytes.assign(size, '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) return "read error";
+  // To the end of the stream, whatever the size said: a pipe has none, and a file may grow.
+  bytes.clear();
+  if (const auto size = std::filesystem::file_size(path, ec); !ec) bytes.reserve(size);
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) bytes.append(buffer, static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) return "read error";
   return "";
 }
 

@@ -36,6 +36,7 @@ std::string case_with_material(const std::string& case_file, const std::vector<s
   mat["mtl"]["beta_r"] = exact(m.mtl.beta_r);
   mat["mtl"]["eta"] = exact(m.mtl.eta);
   mat["mtl"]["frame"] = m.mtl.frame == RollingFrame::carried ? "carried" : "paper_literal";
+  mat["model"] = m.model;
   root["material"] = mat;
   // A relative specimen file is relative to the case's folder: make it absolute for the new folder.
   if (root["specimen"] && root["specimen"]["file"]) {

@@ -91,9 +91,9 @@ void fields(Ar& ar, T& t) {
 
 template <class Ar, Is<SimulationSnapshot> T>
 void fields(Ar& ar, T& s) {
-  auto& [particles, links, candidates, position_at_build, groups, ramp, dt, dt_critical, dt_fixed, dt_previous, time,
-         steps, steps_since_refresh, contacts_created, failures, times] = s;
-  ar(particles, links, candidates, position_at_build, groups, ramp, dt, dt_critical, dt_fixed, dt_previous, time,
+  auto& [model, particles, links, candidates, position_at_build, groups, ramp, dt, dt_critical, dt_fixed, dt_previous,
+         time, steps, steps_since_refresh, contacts_created, failures, times] = s;
+  ar(model, particles, links, candidates, position_at_build, groups, ramp, dt, dt_critical, dt_fixed, dt_previous, time,
      steps, steps_since_refresh, contacts_created, failures, times);
 }
 
@@ -113,6 +113,8 @@ class Save {
   void one(const T& x) {
     if constexpr (ArchiveScalar<T>) {
       w_.put(x);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      w_.put_string(x);
     } else if constexpr (std::is_enum_v<T>) {
       w_.put(static_cast<std::underlying_type_t<T>>(x));
     } else if constexpr (std::is_array_v<T>) {
@@ -153,6 +155,8 @@ class Load {
   void one(T& x) {
     if constexpr (ArchiveScalar<T>) {
       x = r_.get<T>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      x = r_.get_string();
     } else if constexpr (std::is_array_v<T>) {
       for (auto& e : x) one(e);
     } else if constexpr (ScalarVector<T>) {

@@ -30,7 +30,7 @@ std::optional<nlohmann::ordered_json> finished_result(const std::string& path, s
     done = nlohmann::ordered_json::parse(read_file(path));
     if (done.value("fingerprint", std::string()) != fmt::format("{:016x}", fingerprint)) return std::nullopt;
     return done.at("result");
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {  // a JSON error, or the file could not be read (InputError)
     throw InputError(fmt::format("{}: unreadable result of a finished test ({}): delete it to run the test again, or "
                                  "rerun without --resume", path, e.what()));
   }

@@ -258,7 +258,10 @@ void UniaxialTest::restore_lab_state(const nlohmann::json& s) {
     next_vtk_strain_ = s.at("next_vtk_strain");
     peak_stress_ = s.at("peak_stress");
     peak_row_ = s.at("peak_row");
-    stop_reason_ = enum_from_name<StopReason>(s.at("stop_reason").get<std::string>()).value_or(StopReason::running);
+    const std::string reason = s.at("stop_reason").get<std::string>();
+    const std::optional<StopReason> known = enum_from_name<StopReason>(reason);
+    if (!known) throw nlohmann::json::other_error::create(501, "unknown stop_reason '" + reason + "'", nullptr);
+    stop_reason_ = *known;
   } catch (const nlohmann::json::exception& e) {
     throw RunError(fmt::format("the checkpoint's lab state is unreadable ({}): rerun without --resume", e.what()));
   }

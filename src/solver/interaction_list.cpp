@@ -25,6 +25,7 @@ void InteractionList::use_layout(const InteractionLayout& l) {
 }
 
 void InteractionList::add_pair(std::uint32_t ia, std::uint32_t ib) {
+  if (layout.flags == 0) throw std::logic_error("an interaction list needs its model's layout before its first pair");
   a.push_back(ia);
   b.push_back(ib);
   const std::size_t blocks = link_blocks(a.size());  // a new block, when one begins

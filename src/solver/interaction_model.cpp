@@ -11,6 +11,10 @@ namespace {
 // The solver's view of model M, with the settings of one material.
 template <InteractionModelPolicy M>
 class ModelAdapter final : public InteractionModel {
+  static_assert(constant_rows<M>().flags == 0, "a model's constants are numbers (no enumeration)");
+  static_assert(M::flag_values.size() == history_rows<M>().flags, "flag_values: one entry per history flag");
+  static_assert(M::state_names.size() == M::flag_values[0], "state_names: one name per value of the state");
+
  public:
   explicit ModelAdapter(const Material& m) : material_(m), settings_(M::settings(m)), layout_(layout_of<M>()) {}
 
@@ -65,8 +69,10 @@ class ModelAdapter final : public InteractionModel {
   }
 
   std::string misfit(const InteractionList& list) const override {
-    if (!(list.layout == layout_) && list.size() > 0)
-      return fmt::format("its interactions are not those of the {} model", M::name);
+    if (!(list.layout == layout_))
+      return fmt::format("its interactions are not those of the {} model (records of {}, {}, {} rows; the model's "
+                         "{}, {}, {})", M::name, list.layout.constants, list.layout.values, list.layout.flags,
+                         layout_.constants, layout_.values, layout_.flags);
     for (std::size_t f = 0; f < layout_.flags && list.size() > 0; ++f)
       for (std::size_t j = 0; j < link_blocks(list.size()); ++j)
         for (std::size_t i = 0; i < kLanes; ++i) {

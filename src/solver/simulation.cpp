@@ -31,6 +31,8 @@ bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i,
 // array the step indexes must have the lengths the step assumes.
 std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool detect_contacts,
                             const InteractionModel& model) {
+  if (s.model != model.name())
+    return fmt::format("it was taken with the {} interaction model, this simulation has {}", s.model, model.name());
   const Particles& p = s.particles;
   if (p.size() != n) return fmt::format("it holds {} particles, this simulation {}", p.size(), n);
   for (std::size_t len : {p.initial_position.size(), p.velocity.size(), p.angular_velocity.size(), p.rotation.size(),
@@ -87,7 +89,7 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
 }
 
 SimulationSnapshot Simulation::snapshot() const {
-  return {particles_, links_, candidates_, position_at_build_, groups_, ramp_, dt_, dt_critical_, dt_fixed_,
+  return {std::string(model_->name()), particles_, links_, candidates_, position_at_build_, groups_, ramp_, dt_, dt_critical_, dt_fixed_,
           dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_, times_};
 }
 

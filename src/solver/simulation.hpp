@@ -42,6 +42,7 @@ struct FailureCounts {
 // (they come from the case) and the energy request and last measured energy (a resumed run asks
 // again with request_energy()).
 struct SimulationSnapshot {
+  std::string model;  // the interaction model's name (material.model)
   Particles particles;
   InteractionList links, candidates;  // pairs, constants, histories, actions of the last evaluation
   std::vector<Vec3> position_at_build;  // of the Verlet list (empty without contact detection)

@@ -192,14 +192,14 @@ TEST_F(CheckpointFile, RefusesBadMagicAndAnotherFormatVersion) {
   EXPECT_CONTAINS(message, "format version 99");
 }
 
-// A length must fit the bytes left at its elements' size in the file (24 bytes a Vec3, 848 a
-// history block), not at one byte each: a corrupt length in a large checkpoint would otherwise
+// A length must fit the bytes left at its elements' size in the file (24 bytes a Vec3), not at one
+// byte each: a corrupt length in a large checkpoint would otherwise
 // allocate hundreds of times the file's size before the read ran out of bytes.
 TEST_F(CheckpointFile, RefusesALengthTheBytesLeftCannotHoldAtItsElementSize) {
   std::string bytes = bytes_of(path);
-  // The count of particles.position: after the magic, the version, the fingerprint and the lab
-  // state "{}" with its length.
-  constexpr std::size_t at = 8 + 4 + 8 + 8 + 2;
+  // The count of particles.position: after the magic, the version, the fingerprint, the lab
+  // state "{}" and the model's name, each string with its length.
+  const std::size_t at = 8 + 4 + 8 + 8 + 2 + 8 + std::string("cohesive_mtl").size();
   const std::uint64_t count = (bytes.size() - at - 8) / 2;  // fits at 1 byte an element, not at 24
   std::memcpy(bytes.data() + at, &count, sizeof count);
   const std::uint64_t sum = fingerprint_of(std::string_view(bytes).substr(0, bytes.size() - 8));

@@ -9,10 +9,11 @@
 
 // GCC 12 flags Eigen's AVX-512 packet code (blocked products, the 6 x 6 inverse) as maybe-uninitialized
 // under -march=native, falsely (src/lab/measurements.cpp avoids those paths; a test cannot).
-#pragma GCC diagnostic push
+// The warnings are reported where the packet code is instantiated, after this header: they stay off
+// for the whole file (-Wuninitialized: _mm512 intrinsics under the sanitizer build's -O2).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <Eigen/Dense>
-#pragma GCC diagnostic pop
 
 #include "laws/cohesive_mtl_model.hpp"
 #include "core/error.hpp"
