@@ -25,11 +25,11 @@ if [ "$sanitize" = 1 ]; then
   # The physics suite runs minutes of simulation (most of an hour under the sanitizers): the Release
   # pass covers it, and this one does not even build it.
   config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON)
-  # Two end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
-  # threads; an elastic test at two rates): 570 s of the 1 200 s this pass took, for code the
-  # other tests here already run under the sanitizers. The Release pass runs them.
+  # Three end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
+  # threads, a calibration that cannot reach its target, an elastic test at two rates): minutes of
+  # this pass for code the other tests here already run under the sanitizers. The Release pass runs them.
   ctest_args=(-LE physics
-              -E '^(CalibrateCommand\.TheThreadCountDoesNotChangeTheParameters|RunCommand\.AnElasticTestRunTooFastIsFlagged)$'
+              -E '^(CalibrateCommand\.TheThreadCountDoesNotChangeTheParameters|CalibrateCommand\.AnUnreachablePoissonRatioGivesTheRangeReached|RunCommand\.AnElasticTestRunTooFastIsFlagged)$'
               "${ctest_args[@]}")
   # Any error aborts the process with a report (the build already has -fno-sanitize-recover=all).
   export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1}"

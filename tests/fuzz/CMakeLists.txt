@@ -1,5 +1,5 @@
 # libFuzzer harnesses of the input readers (docs/reliability.md "Fuzzing"). They link against a
-# small library of the readers and what they call, not cdem_core: the whole library takes minutes
+# small library of the readers and what they call, not the stage libraries: the whole library takes minutes
 # to compile on the CI's two cores, these few files well under one.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CDEM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
