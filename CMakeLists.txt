@@ -16,6 +16,7 @@ option(CDEM_BENCHMARKS "Build the micro-benchmarks" ON)
 option(CDEM_PHYSICS_TESTS "Build the physics suite (minutes of simulation; the sanitizer pass leaves it out)" ON)
 option(CDEM_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 option(CDEM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+option(CDEM_MPI "Share run and bench over MPI ranks (Open MPI, libopenmpi-dev); OFF: one process, as before" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -26,6 +27,10 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)   # Gmsh C++ API (libgmsh-dev): the geo
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)   # header-only (libcgal-dev): Delaunay densification of the packing
+if(CDEM_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (the C++ bindings are deprecated)
+  find_package(MPI REQUIRED COMPONENTS CXX)  # -DCDEM_MPI=OFF builds without
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CDEM_WERROR)
@@ -54,6 +59,10 @@ add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 # those folders alone, so an include of a later stage does not compile.
 set(CDEM_STAGES core geometry packing io assembly laws solver lab input calibration app)
 set(CDEM_USES_core)
+if(CDEM_MPI)  # the Communicator of core over MPI: only the app, which starts MPI, sees it
+  list(INSERT CDEM_STAGES 1 parallel)
+  set(CDEM_USES_parallel core)
+endif()
 set(CDEM_USES_geometry core)
 set(CDEM_USES_packing core geometry)
 set(CDEM_USES_io core packing)
@@ -64,6 +73,9 @@ set(CDEM_USES_lab core geometry packing io assembly laws solver)
 set(CDEM_USES_input core geometry laws lab)
 set(CDEM_USES_calibration core input io lab laws)
 set(CDEM_USES_app core io lab input calibration)
+if(CDEM_MPI)
+  list(APPEND CDEM_USES_app parallel)
+endif()
 foreach(stage IN LISTS CDEM_STAGES)
   set(include_dir ${CMAKE_BINARY_DIR}/stage-include/${stage})
   file(MAKE_DIRECTORY ${include_dir})
@@ -101,6 +113,9 @@ target_link_libraries(cdem_packing PRIVATE CGAL::CGAL)  # packing/delaunay.cpp; 
 target_link_libraries(cdem_lab PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(cdem_input PUBLIC yaml-cpp)
 target_link_libraries(cdem_app PUBLIC CLI11::CLI11)
+if(CDEM_MPI)
+  target_link_libraries(cdem_parallel PUBLIC MPI::MPI_CXX)
+endif()
 # CDEM_SCRIPTS_DIR: the source tree's scripts (scripts/plot_curve.py draws curve.png), which a program
 # run from its build tree uses; an installed one uses its own copy (CDEM_SCRIPTS_RELATIVE below).
 target_compile_definitions(cdem_io PRIVATE CDEM_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
@@ -110,6 +125,9 @@ target_link_libraries(cdem_core_all INTERFACE cdem_app)
 
 add_executable(cdem src/app/main.cpp)
 target_link_libraries(cdem PRIVATE cdem_app)
+if(CDEM_MPI)
+  target_compile_definitions(cdem PRIVATE CDEM_WITH_MPI)
+endif()
 set_target_properties(cdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Install (`cmake --install build --prefix P`): the program in P/bin; the scripts it runs (the plots

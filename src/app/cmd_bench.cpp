@@ -12,7 +12,7 @@
 
 namespace cdem {
 
-void add_bench_command(CLI::App& app) {
+void add_bench_command(CLI::App& app, Ranks ranks) {
   struct Options {
     std::string file;
     long steps = 2000, warmup = 100;
@@ -26,27 +26,40 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--steps", opt->steps, "Timed steps")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--warmup", opt->warmup, "Untimed steps before")->capture_default_str()->check(CLI::NonNegativeNumber);
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
     const Assembly a = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); }).assembly;
-    Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression));
+    Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression),
+                                              ranks);
     sim.run(static_cast<std::uint64_t>(opt->warmup));
+    const double communication_before = ranks->seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(static_cast<std::uint64_t>(opt->steps));
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The slowest rank's time is the run's; the ghosts and bytes are the ranks' totals.
+    double slowest[] = {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                        ranks->seconds() - communication_before};
+    ranks->max(slowest);
+    std::int64_t shared[] = {static_cast<std::int64_t>(sim.domain().ghost_count()),
+                             static_cast<std::int64_t>(sim.domain().ghost_bytes_per_step())};
+    ranks->sum(shared);
+    const std::size_t links = sim.link_count(), broken = sim.failures().tensile + sim.failures().shear;
+    if (ranks->rank() != 0) return;
+    const double wall = slowest[0];
     const double steps = static_cast<double>(opt->steps);
     const PhaseTimes& t = sim.phase_times();
     fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n"
                        "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n",
                sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
-               sim.failures().tensile + sim.failures().shear, t.detection, t.laws, t.gather, t.integration);
+               broken, t.detection, t.laws, t.gather, t.integration);
     fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"threads_at_end\":{},"
-               "\"thread_changes\":{},\"wall_s\":{:.6g},\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
-               a.spheres.size(), a.links.size(), opt->steps, omp_get_max_threads(), sim.threads().threads(),
-               sim.threads().changes(), wall,
-               static_cast<double>(a.spheres.size()) * steps / wall,
-               static_cast<double>(a.links.size()) * steps / wall);
+               "\"thread_changes\":{},\"ranks\":{},\"ghosts\":{},\"ghost_fraction\":{:.4g},"
+               "\"exchanged_bytes_per_step\":{},\"communication_s\":{:.6g},"
+               "\"wall_s\":{:.6g},\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
+               a.spheres.size(), links, opt->steps, omp_get_max_threads(), sim.threads().threads(),
+               sim.threads().changes(), ranks->size(), shared[0],
+               static_cast<double>(shared[0]) / static_cast<double>(a.spheres.size()), shared[1], slowest[1], wall,
+               static_cast<double>(a.spheres.size()) * steps / wall, static_cast<double>(links) * steps / wall);
   });
 }
 

@@ -111,7 +111,7 @@ void run_calibration(const CalibrateOptions& o) {
 
 }  // namespace
 
-void add_calibrate_command(CLI::App& app) {
+void add_calibrate_command(CLI::App& app, Ranks ranks) {
   auto opt = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Identify the local parameters (alpha, beta, gamma, E, nu of Eq. 2, "
                                                   "T, zeta, C0, eta) for the case's targets: writes DIR/calibration.json, "
@@ -122,7 +122,8 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--resume", opt->resume, "Reuse the tests already run in DIR/evaluations (the same parameters result)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No line per test on stderr");
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
+    require_one_rank(ranks, "calibrate");
     apply_threads(opt->common);
     install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     run_calibration(*opt);

@@ -9,7 +9,7 @@
 
 namespace cdem {
 
-void add_law_command(CLI::App& app) {
+void add_law_command(CLI::App& app, Ranks ranks) {
   struct Options {
     std::string file, out_dir;
     CommonOptions common;
@@ -20,7 +20,8 @@ void add_law_command(CLI::App& app) {
   cmd->add_option("LAW.yaml", opt->file, "Law file: pair, material, path")->required();
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
+    require_one_rank(ranks, "law");
     apply_threads(opt->common);
     const LawCase law = load_law_case(opt->file, opt->common.overrides);
     ensure_directory(opt->out_dir);

@@ -15,7 +15,7 @@
 
 namespace cdem {
 
-void add_pack_command(CLI::App& app) {
+void add_pack_command(CLI::App& app, Ranks ranks) {
   struct Options {
     std::string file, out_dir;
     CommonOptions common;
@@ -26,7 +26,8 @@ void add_pack_command(CLI::App& app) {
   cmd->add_option("CASE.yaml", opt->file, "Case file (its specimen and material sections)")->required();
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
+    require_one_rank(ranks, "pack");
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
     SpecimenBuild b = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); });

@@ -10,7 +10,7 @@
 
 namespace cdem {
 
-void add_run_command(CLI::App& app) {
+void add_run_command(CLI::App& app, Ranks ranks) {
   struct Options {
     RunRequest request;
     CommonOptions common;
@@ -27,13 +27,14 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", opt->request.quiet, "No progress lines or timing tables on stderr");
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
     apply_threads(opt->common);
     install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     RunRequest request = opt->request;
     request.overrides = opt->common.overrides;
+    request.ranks = ranks;
     const RunOutcome outcome = run_case(request);
-    if (outcome.interrupted) return;
+    if (outcome.interrupted || ranks->rank() != 0) return;
     print_summary_table(outcome.summary, outcome.targets);
     fmt::print("run: -> {}/summary.json\n", request.out_dir);
   });

@@ -144,7 +144,7 @@ void run_sweep(const SweepOptions& o) {
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app) {
+void add_sweep_command(CLI::App& app, Ranks ranks) {
   auto opt = std::make_shared<SweepOptions>();
   CLI::App* cmd = app.add_subcommand("sweep", "Run the case once per combination of the --vary values, each into "
                                               "DIR/<NNN_key=value>/ as `cdem run` would; writes DIR/sweep.csv, "
@@ -159,7 +159,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--resume", opt->base.resume, "Keep the runs and tests already finished in DIR; continue the others");
   cmd->add_flag("-q,--quiet", opt->base.quiet, "Only the sweep's own lines on stderr (no progress of each run)");
   add_common_options(*cmd, opt->common);
-  cmd->callback([opt] {
+  cmd->callback([opt, ranks] {
+    require_one_rank(ranks, "sweep");
     apply_threads(opt->common);
     install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
     run_sweep(*opt);

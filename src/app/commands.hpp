@@ -1,5 +1,8 @@
 // One function per command; each registers its sub-command and what it runs.
 #pragma once
+#include <memory>
+
+#include "core/communicator.hpp"
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -15,11 +18,16 @@ struct CommonOptions {
 void add_common_options(CLI::App& cmd, CommonOptions& common);
 void apply_threads(const CommonOptions& common);
 
-void add_law_command(CLI::App& app);
-void add_bench_command(CLI::App& app);
-void add_pack_command(CLI::App& app);
-void add_run_command(CLI::App& app);
-void add_sweep_command(CLI::App& app);
-void add_calibrate_command(CLI::App& app);
+// The MPI ranks of this process's run (one without MPI, or outside mpirun): `run` and `bench`
+// share their simulation over them; the other commands run on one rank and say so otherwise.
+using Ranks = std::shared_ptr<const Communicator>;
+void require_one_rank(const Ranks& ranks, const char* command);
+
+void add_law_command(CLI::App& app, Ranks ranks);
+void add_bench_command(CLI::App& app, Ranks ranks);
+void add_pack_command(CLI::App& app, Ranks ranks);
+void add_run_command(CLI::App& app, Ranks ranks);
+void add_sweep_command(CLI::App& app, Ranks ranks);
+void add_calibrate_command(CLI::App& app, Ranks ranks);
 
 }  // namespace cdem

@@ -33,3 +33,14 @@ void apply_threads(const CommonOptions& common) {
 }
 
 }  // namespace cdem
+
+namespace cdem {
+
+void require_one_rank(const Ranks& ranks, const char* command) {
+  if (ranks && ranks->size() > 1)
+    throw InputError(fmt::format("cdem {} runs on one MPI rank, and was started on {}: run it without mpirun (or "
+                                 "with -n 1); `run` and `bench` share a simulation over several ranks",
+                                 command, ranks->size()));
+}
+
+}  // namespace cdem

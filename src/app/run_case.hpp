@@ -4,11 +4,13 @@
 // gives the numbers of the same `cdem run`, bit for bit.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/communicator.hpp"
 #include "input/case.hpp"
 
 namespace cdem {
@@ -18,6 +20,9 @@ struct RunRequest {
   std::vector<std::string> overrides;  // --set key.path=value, in order
   bool resume = false, quiet = false;
   std::uint64_t stop_after_steps = 0;  // 0: run to the end
+  // The MPI ranks that share each test (null: one). Every rank calls run_case alike; the first
+  // writes the files and prints.
+  std::shared_ptr<const Communicator> ranks;
 };
 
 struct RunOutcome {

@@ -57,6 +57,7 @@ void print_test_end(const std::string& name, const TestResult& r, const PhaseTim
   line("laws", t.laws);
   line("gather+energy", t.gather);
   line("integration", t.integration);
+  if (t.communication > 0) line("(of which MPI)", t.communication);
   line("output", timer.output);
   line("checkpoint", timer.checkpoint);
   line("measure+other", other);

@@ -20,10 +20,10 @@ using CentreTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adap
 }  // namespace
 
 std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                                            double scale, double pad) {
+                                            double scale, double pad, double r_max) {
   const std::size_t n = centres.size();
   if (n < 2) return {};
-  const double r_max = *std::max_element(radii.begin(), radii.end());
+  r_max = std::max(r_max, *std::max_element(radii.begin(), radii.end()));
   CentreCloud cloud{centres};
   CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::vector<SpherePair>> per_sphere(n);

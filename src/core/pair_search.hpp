@@ -14,9 +14,11 @@ struct SpherePair {
   double distance;
 };
 
-// Every pair with D <= scale (Ra + Rb) + pad, sorted by (a, b): deterministic.
+// Every pair with D <= scale (Ra + Rb) + pad, sorted by (a, b): deterministic. r_max: the largest
+// radius the search allows for (0: the largest of `radii`); a part of a larger set passes the
+// whole set's, so that it finds the same pairs as the whole.
 std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                                            double scale, double pad);
+                                            double scale, double pad, double r_max = 0);
 
 }  // namespace cdem
 

@@ -19,7 +19,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 3;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 4;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 
@@ -85,8 +85,8 @@ void fields(Ar& ar, T& f) {
 
 template <class Ar, Is<PhaseTimes> T>
 void fields(Ar& ar, T& t) {
-  auto& [detection, laws, gather, integration] = t;
-  ar(detection, laws, gather, integration);
+  auto& [detection, laws, gather, integration, communication] = t;
+  ar(detection, laws, gather, integration, communication);
 }
 
 template <class Ar, Is<SimulationSnapshot> T>
@@ -211,12 +211,14 @@ void check_plausible(const std::string& path, const Particles& saved, const Part
 
 void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& lab_state,
                       std::uint64_t fingerprint) {
+  const SimulationSnapshot snapshot = sim.snapshot();  // collective on several ranks: the first one writes
+  if (sim.domain().rank() != 0) return;
   BinaryWriter w;
   w.put_bytes(kMagic);
   w.put(kVersion);
   w.put(fingerprint);
   w.put_string(lab_state);
-  Save{w}(sim.snapshot());
+  Save{w}(snapshot);
   w.put(fingerprint_of(w.bytes()));
   write_file_atomically(path, w.bytes());
 }
@@ -245,11 +247,11 @@ CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std
   SimulationSnapshot s;
   Load{body}(s);
   body.expect_end();
-  if (s.particles.size() != sim.particles().size() || s.links.size() != sim.links().size())
+  const std::size_t links = sim.link_count();  // of the whole specimen (collective on several ranks)
+  if (s.particles.size() != sim.particles().size() || s.links.size() != links)
     throw InputError(fmt::format("{}: the checkpoint holds {} particles and {} links, the case gives {} and {}: it was "
                                  "written for another specimen; {}",
-                                 path, s.particles.size(), s.links.size(), sim.particles().size(), sim.links().size(),
-                                 kAdvice));
+                                 path, s.particles.size(), s.links.size(), sim.particles().size(), links, kAdvice));
   check_plausible(path, s.particles, sim.particles());
   try {
     sim.restore(s);

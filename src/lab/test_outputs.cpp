@@ -44,9 +44,10 @@ void write_snapshot(const std::string& dir, UniaxialTest& test) {
   fields.scalars = {{"radius", &p.radius}, {"damage", &damage}, {"group", &group}};
   fields.vectors = {{"displacement", &displacement}, {"velocity", &p.velocity}};
   const std::string name = fmt::format("damage_{:04d}.vtu", test.snapshots().size());
-  write_file_atomically(dir + "/" + name, particles_vtu(p.position, fields));
+  const bool writes = test.simulation().domain().rank() == 0;  // every rank gathered the damage above
+  if (writes) write_file_atomically(dir + "/" + name, particles_vtu(p.position, fields));
   test.add_snapshot(test.simulation().time(), name);
-  write_file_atomically(dir + "/damage.pvd", pvd_collection(test.snapshots()));
+  if (writes) write_file_atomically(dir + "/damage.pvd", pvd_collection(test.snapshots()));
 }
 
 std::string quasi_static_warning(const TestResult& r) {

@@ -56,17 +56,18 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
   const std::string name = to_string(kind), dir = o.dir;
   const std::string result_path = dir + "/result.json", checkpoint_path = dir + "/checkpoint.bin";
   const std::uint64_t fingerprint = o.fingerprint;
+  const bool writes = !o.ranks || o.ranks->rank() == 0;  // and prints
   ensure_directory(dir);
   if (o.resume && std::filesystem::exists(result_path)) {
     if (auto done = finished_result(result_path, fingerprint)) {
-      fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
+      if (writes) fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
       return {*done, false};
     }
   }
 
-  UniaxialTest test(a, c, kind);
+  UniaxialTest test(a, c, kind, o.ranks);
   double wall_before = 0;
-  if (o.resume && !std::filesystem::exists(checkpoint_path))
+  if (writes && o.resume && !std::filesystem::exists(checkpoint_path))
     fmt::print(stderr, "{}: --resume: nothing to resume (no {}): the test starts from the beginning\n", name,
                checkpoint_path);
   if (o.resume && std::filesystem::exists(checkpoint_path)) {
@@ -74,7 +75,8 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
     const auto state = nlohmann::json::parse(saved.lab_state);
     test.restore_lab_state(state.at("test"));
     wall_before = state.at("wall_seconds");
-    fmt::print(stderr, "{}: resumed from {} at step {} (strain {:.4g})\n", name, checkpoint_path,
+    if (writes)
+      fmt::print(stderr, "{}: resumed from {} at step {} (strain {:.4g})\n", name, checkpoint_path,
                test.simulation().steps(), test.platen_strain());
   }
 
@@ -88,7 +90,7 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
   };
   auto checkpoint = [&] {
     const auto t0 = Clock::now();
-    write_curves(dir, test);
+    if (writes) write_curves(dir, test);
     const nlohmann::json state = {{"test", test.lab_state()}, {"wall_seconds", wall_before + timer.total()}};
     write_checkpoint(checkpoint_path, test.simulation(), state.dump(), fingerprint);
     timer.checkpoint += seconds_since(t0);
@@ -100,7 +102,8 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
   while (true) {
     if (o.steps_left != nullptr && *o.steps_left == 0) {
       checkpoint();
-      fmt::print(stderr, "{}: stopped after the requested steps at step {}; checkpoint {} (continue with --resume)\n",
+      if (writes)
+        fmt::print(stderr, "{}: stopped after the requested steps at step {}; checkpoint {} (continue with --resume)\n",
                  name, test.simulation().steps(), checkpoint_path);
       return {{}, true};
     }
@@ -109,32 +112,44 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
     const bool finished = test.advance(n, hooks);
     if (o.steps_left != nullptr) *o.steps_left -= std::min(*o.steps_left, test.simulation().steps() - before);
     if (finished) break;
-    if (const int sig = interrupt_signal()) {
+    int sig = interrupt_signal();
+    bool due = every > 0 && seconds_since(last_checkpoint) >= every;
+    if (o.ranks && o.ranks->size() > 1) {  // the ranks checkpoint together, or not at all
+      double flags[] = {static_cast<double>(sig), due ? 1.0 : 0.0};
+      o.ranks->max(flags);
+      sig = static_cast<int>(flags[0]);
+      due = flags[1] != 0;
+    }
+    if (sig != 0) {
       checkpoint();
       throw Interrupted(sig, fmt::format("{}: interrupted by {} at step {}; checkpoint {} (continue with the same "
                                          "command and --resume)",
                                          name, sig == SIGINT ? "SIGINT" : "SIGTERM", test.simulation().steps(),
                                          checkpoint_path));
     }
-    if (every > 0 && seconds_since(last_checkpoint) >= every) {
+    if (due) {
       checkpoint();
       last_checkpoint = Clock::now();
     }
   }
 
   auto t0 = Clock::now();
-  write_curves(dir, test);
   std::string message;
-  const std::string script = plot_curve_script();
-  if (!plot_curves(script, dir + "/curve.png", {{dir + "/curve.csv", name}}, message))
-    fmt::print(stderr, "{}: warning: {}\n", name, message);
+  if (writes) {
+    write_curves(dir, test);
+    const std::string script = plot_curve_script();
+    if (!plot_curves(script, dir + "/curve.png", {{dir + "/curve.csv", name}}, message))
+      fmt::print(stderr, "{}: warning: {}\n", name, message);
+  }
   timer.output += seconds_since(t0);
   const TestResult r = test.result();
   auto j = result_json(r, wall_before + timer.total());
-  write_file_atomically(result_path,
-                        nlohmann::ordered_json{{"fingerprint", fmt::format("{:016x}", fingerprint)}, {"result", j}}
-                                .dump(2) + "\n");
-  std::filesystem::remove(checkpoint_path);
+  if (writes) {
+    write_file_atomically(result_path,
+                          nlohmann::ordered_json{{"fingerprint", fmt::format("{:016x}", fingerprint)}, {"result", j}}
+                                  .dump(2) + "\n");
+    std::filesystem::remove(checkpoint_path);
+  }
   if (o.on_end) o.on_end(r, test.simulation().phase_times(), timer);
   return {j, false};
 }

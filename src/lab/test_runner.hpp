@@ -31,6 +31,8 @@ struct TestRunOptions {
   std::function<void(const UniaxialTest&, const CurveRow&)> on_row;  // after each curve row (progress)
   // At the end of a test that ran (not of one kept): its result, solver phases and timer.
   std::function<void(const TestResult&, const PhaseTimes&, const RunTimer&)> on_end;
+  // The MPI ranks that share the test (null: one). Every rank calls run_test; the first writes the files.
+  std::shared_ptr<const Communicator> ranks;
 };
 
 struct TestRunOutcome {

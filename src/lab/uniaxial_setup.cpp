@@ -44,7 +44,8 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
   return o;
 }
 
-Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate) {
+Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate,
+                                    std::shared_ptr<const Communicator> ranks) {
   const double length = a.box_max.x - a.box_min.x;
   const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
   const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
@@ -74,7 +75,10 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     g->prescribe[1] = g->prescribe[2] = fixed;
     g->fix_rotation = fixed;
   }
-  return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high});
+  Domain domain;
+  if (ranks && ranks->size() > 1) domain = Domain(ranks, slab_owners(a.spheres.centre, ranks->size()));
+  return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high},
+                    std::move(domain));
 }
 
 }  // namespace cdem

@@ -36,9 +36,10 @@ double quasi_static_elastic_rate(const LabCase& c, double net_length, double kin
 
 // The solver over the assembly: DE density = concrete density / compactness (docs/model.md 2), the
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
-// docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed).
+// docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed). ranks: the MPI
+// ranks that share it, slabs along the specimen's longest axis (solver/domain.hpp); one when null.
 Simulation make_uniaxial_simulation(const Assembly& assembly, const LabCase& c, LoadDirection direction,
-                                    double strain_rate);
+                                    double strain_rate, std::shared_ptr<const Communicator> ranks = nullptr);
 
 SolverOptions solver_options(const SolverConfig& config, const Assembly& assembly);
 

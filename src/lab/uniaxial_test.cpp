@@ -47,8 +47,8 @@ void advance_mark(double& next, double strain, double every) {
 
 }  // namespace
 
-UniaxialTest::UniaxialTest(const Assembly& a, const LabCase& c, TestKind kind)
-    : sim_(make_uniaxial_simulation(a, c, direction_of(kind), cdem::strain_rate(c, a, kind))),
+UniaxialTest::UniaxialTest(const Assembly& a, const LabCase& c, TestKind kind, std::shared_ptr<const Communicator> ranks)
+    : sim_(make_uniaxial_simulation(a, c, direction_of(kind), cdem::strain_rate(c, a, kind), std::move(ranks))),
       kind_(kind),
       geometry_(uniaxial_geometry(a, c.specimen.platen_thickness)),
       rate_(cdem::strain_rate(c, a, kind)),
@@ -70,6 +70,7 @@ UniaxialTest::UniaxialTest(const Assembly& a, const LabCase& c, TestKind kind)
     if (a.group[i] == platen_high_x) high_platen_.push_back(i);
   }
   initial_gap_ = initial_[high_platen_.front()].x - initial_[low_platen_.front()].x;
+  sim_.share_positions({low_platen_.front(), high_platen_.front()});  // platen_strain() at every step, on every rank
 
   Particles& p = sim_.particles();
   if (c.test.initial_velocity_field) {  // the platens start at full speed over a uniformly straining specimen
@@ -122,6 +123,7 @@ void UniaxialTest::take_row(const Hooks& hooks) {
   sim_.request_energy();
   sim_.set_velocity_ramp(ramp_at(sim_.time()));
   sim_.step();
+  sim_.gather_particles();  // the strain fit and the snapshots see every DE (several ranks)
   const CurveRow row = measure();
   curve_.push_back(row);
   advance_mark(next_row_strain_, row.strain_axial, row_every_);
@@ -143,7 +145,8 @@ void UniaxialTest::take_row(const Hooks& hooks) {
 bool UniaxialTest::advance(std::uint64_t max_steps, const Hooks& hooks) {
   if (curve_.empty() && !finished()) take_row(hooks);
   for (std::uint64_t n = 0; n < max_steps && !finished(); ++n) {
-    if (interrupt_signal() != 0) break;  // the caller checkpoints at this step's end
+    // The caller checkpoints at this step's end; ranks agree on a signal in the caller, by chunks.
+    if (!sim_.domain().distributed() && interrupt_signal() != 0) break;
     sim_.set_velocity_ramp(ramp_at(sim_.time()));
     sim_.step();
     if (platen_strain() >= next_row_strain_) take_row(hooks);
@@ -179,9 +182,7 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
     r.post_peak_work = g.energy;
     r.post_peak_end_stress = g.end_stress;
     // What the links dissipated in cracking, free of the energy a snap-back gives to the damping.
-    double dissipated = 0;
-    for (std::size_t k = 0; k < sim_.links().size(); ++k) dissipated += sim_.model().dissipated_energy(sim_.links(), k);
-    r.fracture_energy = dissipated / geometry_.area;
+    r.fracture_energy = sim_.dissipated_energy() / geometry_.area;
   }
 
   // The quasi-static window: the pre-peak rows from limits.window x peak on; for the elastic test,
@@ -203,7 +204,7 @@ TestResult UniaxialTest::result(const QuasiStaticLimits& limits) const {
   r.quasi_static_limits = limits;
   r.broken_tensile = sim_.failures().tensile;
   r.broken_shear = sim_.failures().shear;
-  r.links = sim_.links().size();
+  r.links = sim_.link_count();
   r.contacts_created = sim_.contacts_created();
   r.steps = sim_.steps();
   r.time_step = sim_.time_step();

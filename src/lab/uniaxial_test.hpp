@@ -77,7 +77,9 @@ class UniaxialTest {
     std::function<void(UniaxialTest&, double strain)> snapshot;  // at each ParaView snapshot strain
   };
 
-  UniaxialTest(const Assembly& assembly, const LabCase& c, TestKind kind);
+  // ranks: the MPI ranks that share the test (every rank builds it alike); one when null.
+  UniaxialTest(const Assembly& assembly, const LabCase& c, TestKind kind,
+               std::shared_ptr<const Communicator> ranks = nullptr);
 
   // Runs until the test stops or `max_steps` more steps have run; returns finished().
   bool advance(std::uint64_t max_steps, const Hooks& hooks);

@@ -18,14 +18,17 @@ inline double damped_rate(double load, double rate, double inv_mass, double dt, 
 }  // namespace
 
 StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
-                              double local_damping, long min_parallel_items, int threads) {
-  const long n = static_cast<long>(p.size());
+                              double local_damping, long min_parallel_items, int threads,
+                              const std::vector<std::uint32_t>* subset) {
+  const long n = static_cast<long>(subset ? subset->size() : p.size());
+  const std::uint32_t* const ids = subset ? subset->data() : nullptr;
   const int team = threads > 0 ? threads : omp_get_max_threads();
   double max_travel = 0, max_rotation = 0;
   bool finite = true;
 #pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite) \
     if (n > min_parallel_items) num_threads(team)
-  for (long i = 0; i < n; ++i) {
+  for (long q = 0; q < n; ++q) {
+    const std::size_t i = ids ? ids[q] : static_cast<std::size_t>(q);
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
     const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
     Vec3& v = p.velocity[i];

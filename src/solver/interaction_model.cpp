@@ -41,8 +41,8 @@ class ModelAdapter final : public InteractionModel {
       if (links.state(k) == 0) links.set_history<M>(k, M::link_history());
   }
 
-  LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads,
-                     long min_parallel) const override {
+  LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads, long min_parallel,
+                     const std::uint8_t* counted) const override {
     const long m = static_cast<long>(list.size());
     const long blocks = static_cast<long>(link_blocks(list.size()));
     std::uint64_t tensile = 0, shear = 0, created = 0;
@@ -50,7 +50,7 @@ class ModelAdapter final : public InteractionModel {
     num_threads(threads)
     for (long j = 0; j < blocks; ++j) {
       LawEvents events;
-      evaluate_law_block<M>(list, static_cast<std::size_t>(j), p, settings_, dt, events);
+      evaluate_law_block<M>(list, static_cast<std::size_t>(j), p, settings_, dt, events, counted);
       tensile += events.tensile;
       shear += events.shear;
       created += events.created;

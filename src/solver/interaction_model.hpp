@@ -37,8 +37,9 @@ class InteractionModel {
 
   // Every interaction of `list` over one step, in blocks; `threads` OpenMP threads when the list
   // holds more than min_parallel interactions. The result is the same for any thread count.
-  virtual LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads,
-                             long min_parallel) const = 0;
+  // counted: the weight of each interaction's events (null: all 1).
+  virtual LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads, long min_parallel,
+                             const std::uint8_t* counted = nullptr) const = 0;
 
   virtual PairStiffness stiffness(const InteractionList& list, std::size_t k) const = 0;
   virtual double elastic_energy(const InteractionList& list, std::size_t k, double distance) const = 0;

@@ -2,14 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <omp.h>
 #include <string>
 
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/exact_sum.hpp"
 #include "core/pair_search.hpp"
 #include "solver/integrator.hpp"
 #include "solver/time_step.hpp"
@@ -60,12 +63,25 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
   return "";
 }
 
+bool sorted_by_pair(const InteractionList& list) {
+  for (std::size_t k = 1; k < list.size(); ++k)
+    if (list.a[k - 1] > list.a[k] || (list.a[k - 1] == list.a[k] && list.b[k - 1] >= list.b[k])) return false;
+  return true;
+}
+
+void add_events(LawEvents& total, const LawEvents& e) {
+  total.tensile += e.tensile;
+  total.shear += e.shear;
+  total.created += e.created;
+}
+
 }  // namespace
 
 Simulation::Simulation(Particles particles, InteractionList links, const Material& material,
-                       SolverOptions options, std::vector<VelocityGroup> groups)
+                       SolverOptions options, std::vector<VelocityGroup> groups, Domain domain)
     : particles_(std::move(particles)),
       links_(std::move(links)),
+      domain_(std::move(domain)),
       material_(material),
       model_(make_interaction_model(material)),
       options_(options),
@@ -79,26 +95,44 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
   for (std::uint8_t g : particles_.group)
     if (g > groups_.size())
       throw InputError(fmt::format("particle group {} has no velocity group (only {} defined)", g, groups_.size()));
-  link_adjacency_.build(particles_.size(), links_);
-  if (options_.detect_contacts)
-    rebuild_candidates();
-  else
-    candidate_adjacency_.build(particles_.size(), candidates_);
+  if (domain_.distributed()) {
+    if (domain_.owner().size() != particles_.size())
+      throw std::logic_error("a domain needs the owner of every particle");
+    if (!sorted_by_pair(links_)) throw std::logic_error("links shared by ranks must be sorted by (a, b)");
+    links_ = domain_.local_part(links_);
+  }
+  adopt_lists();
+  if (options_.detect_contacts) rebuild_candidates();
   refresh_time_step();
   dt_previous_ = dt_;
 }
 
 SimulationSnapshot Simulation::snapshot() const {
-  return {std::string(model_->name()), particles_, links_, candidates_, position_at_build_, groups_, ramp_, dt_, dt_critical_, dt_fixed_,
-          dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_, times_};
+  SimulationSnapshot s{std::string(model_->name()), particles_, domain_.whole_list(links_),
+                       domain_.whole_list(candidates_), position_at_build_, groups_, ramp_, dt_, dt_critical_,
+                       dt_fixed_, dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_,
+                       times_};
+  domain_.gather_particles(s.particles);
+  return s;
+}
+
+// The lists just set: what this rank counts, the gathering order, the ghosts they need.
+void Simulation::adopt_lists() {
+  link_counted_ = domain_.counted(links_);
+  candidate_counted_ = domain_.counted(candidates_);
+  link_adjacency_.build(particles_.size(), links_);  // in interaction order, as the step built them
+  candidate_adjacency_.build(particles_.size(), candidates_);
+  const InteractionList* lists[] = {&links_, &candidates_};
+  domain_.plan_ghosts(particles_.size(), lists, 2);
+  domain_.exchange_ghosts(particles_);
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
   if (const std::string why = snapshot_misfit(s, particles_.size(), options_.detect_contacts, *model_); !why.empty())
     throw InputError(fmt::format("cannot restore the simulation state: {}", why));
   particles_ = s.particles;
-  links_ = s.links;
-  candidates_ = s.candidates;
+  links_ = domain_.local_part(s.links);
+  candidates_ = domain_.local_part(s.candidates);
   position_at_build_ = s.position_at_build;
   groups_ = s.groups;
   ramp_ = s.ramp;
@@ -114,8 +148,7 @@ void Simulation::restore(const SimulationSnapshot& s) {
   times_ = s.times;
   energy_ = {};
   energy_requested_ = false;
-  link_adjacency_.build(particles_.size(), links_);  // in interaction order, as the step built them
-  candidate_adjacency_.build(particles_.size(), candidates_);
+  adopt_lists();
 }
 
 void Simulation::set_fixed_time_step(double dt) {
@@ -125,7 +158,9 @@ void Simulation::set_fixed_time_step(double dt) {
 
 void Simulation::refresh_time_step() {
   const InteractionList* lists[] = {&links_, &candidates_};
-  dt_critical_ = cdem::critical_time_step(particles_, lists, 2, *model_);
+  double least[] = {-cdem::critical_time_step(particles_, lists, 2, *model_, domain_.owned())};
+  domain_.comm().max(least);  // the smallest over the ranks: a min is exact in any order
+  dt_critical_ = -least[0];
   if (!std::isfinite(dt_critical_)) dt_critical_ = 0;
   dt_ = dt_fixed_ > 0 ? dt_fixed_ : options_.time_step_safety * dt_critical_;
   if (!(dt_ > 0))
@@ -135,17 +170,56 @@ void Simulation::refresh_time_step() {
 
 bool Simulation::verlet_needs_rebuild() const {
   const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
-  const long n = static_cast<long>(particles_.size());
+  const std::vector<std::uint32_t>* owned = domain_.owned();
+  const long n = static_cast<long>(domain_.owned_count(particles_.size()));
   int rebuild = 0;
 #pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > options_.min_parallel_items) \
     num_threads(governor_.threads())
-  for (long i = 0; i < n; ++i)
+  for (long q = 0; q < n; ++q) {
+    const std::size_t i = owned ? (*owned)[q] : static_cast<std::size_t>(q);
     rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
-  return rebuild != 0;
+  }
+  double any[] = {static_cast<double>(rebuild)};
+  domain_.comm().max(any);
+  return any[0] != 0;
+}
+
+// The pairs within reach of the owned particles, in (a, b) order: on several ranks, the search
+// runs over the particles near this rank's slab, with the whole specimen's largest radius.
+std::vector<SpherePair> Simulation::candidate_pairs() const {
+  const Particles& p = particles_;
+  if (!domain_.distributed()) return sphere_pairs_within(p.position, p.radius, 1.0, options_.verlet_skin);
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  const double margin = 2 * r_max + options_.verlet_skin;
+  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity()};
+  Vec3 hi = -1.0 * lo;
+  for (std::uint32_t i : *domain_.owned())
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], p.position[i][d] - margin);
+      hi[d] = std::max(hi[d], p.position[i][d] + margin);
+    }
+  std::vector<std::uint32_t> near;  // ascending, so that the pairs stay in (a, b) order
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y || x.z < lo.z || x.z > hi.z) continue;
+    near.push_back(i);
+    centre.push_back(x);
+    radius.push_back(p.radius[i]);
+  }
+  std::vector<SpherePair> pairs;
+  for (const SpherePair& q : sphere_pairs_within(centre, radius, 1.0, options_.verlet_skin, r_max)) {
+    const std::uint32_t a = near[q.a], b = near[q.b];
+    if (domain_.owns(a) || domain_.owns(b)) pairs.push_back({a, b, q.distance});
+  }
+  return pairs;
 }
 
 void Simulation::rebuild_candidates() {
-  const auto pairs = sphere_pairs_within(particles_.position, particles_.radius, 1.0, options_.verlet_skin);
+  domain_.gather_positions(particles_);  // the search looks at every particle near the slab
+  const auto pairs = candidate_pairs();
   InteractionList next(model_->layout());
   next.reserve(pairs.size());
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
@@ -161,25 +235,23 @@ void Simulation::rebuild_candidates() {
       model_->add_candidate(next, p.a, p.b, particles_.radius[p.a], particles_.radius[p.b]);
   }
   candidates_ = std::move(next);
-  candidate_adjacency_.build(particles_.size(), candidates_);
   position_at_build_ = particles_.position;
-}
-
-void Simulation::evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear,
-                          std::uint64_t& created) {
-  const LawEvents events = model_->evaluate(list, particles_, dt_previous_, governor_.threads(),
-                                            options_.min_parallel_items);
-  tensile += events.tensile;
-  shear += events.shear;
-  created += events.created;
+  if (domain_.distributed()) {
+    adopt_lists();  // new ghosts, and their velocities
+  } else {
+    candidate_counted_.assign(candidates_.size(), 1);
+    candidate_adjacency_.build(particles_.size(), candidates_);
+  }
 }
 
 void Simulation::gather() {
-  const long n = static_cast<long>(particles_.size());
+  const std::vector<std::uint32_t>* owned = domain_.owned();
+  const long n = static_cast<long>(domain_.owned_count(particles_.size()));
   const InteractionList* lists[] = {&links_, &candidates_};
   const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
 #pragma omp parallel for schedule(static) if (n > options_.min_parallel_items) num_threads(governor_.threads())
-  for (long i = 0; i < n; ++i) {
+  for (long q = 0; q < n; ++q) {
+    const std::size_t i = owned ? (*owned)[q] : static_cast<std::size_t>(q);
     Vec3 f, t;
     for (int l = 0; l < 2; ++l) {
       const InteractionList& list = *lists[l];
@@ -202,14 +274,18 @@ void Simulation::gather() {
 
 void Simulation::step() {
   const auto start = Clock::now();
+  const double communication_before = domain_.comm().seconds();
   auto t0 = start;
   if (options_.detect_contacts && verlet_needs_rebuild()) rebuild_candidates();
   times_.detection += seconds_since(t0);
 
   t0 = Clock::now();
-  std::uint64_t created = 0;
-  evaluate(links_, failures_.tensile, failures_.shear, created);
-  if (options_.detect_contacts) evaluate(candidates_, failures_.tensile, failures_.shear, created);
+  const bool shared = domain_.distributed();
+  LawEvents events = model_->evaluate(links_, particles_, dt_previous_, governor_.threads(), options_.min_parallel_items,
+                                      shared ? link_counted_.data() : nullptr);
+  if (options_.detect_contacts)
+    add_events(events, model_->evaluate(candidates_, particles_, dt_previous_, governor_.threads(),
+                                        options_.min_parallel_items, shared ? candidate_counted_.data() : nullptr));
   times_.laws += seconds_since(t0);
 
   t0 = Clock::now();
@@ -218,9 +294,13 @@ void Simulation::step() {
   times_.gather += seconds_since(t0);
 
   t0 = Clock::now();
-  const StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping,
-                                                   options_.min_parallel_items, governor_.threads());
+  StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping,
+                                         options_.min_parallel_items, governor_.threads(), domain_.owned());
   times_.integration += seconds_since(t0);
+  if (shared) agree_on_step(motion, events);
+  failures_.tensile += events.tensile;
+  failures_.shear += events.shear;
+  const std::uint64_t created = events.created;
   if (!motion.finite)
     throw RunError(fmt::format("the solution became NaN or infinite at step {} (t = {:.6g} s){}: the time step "
                                "dt = {:.4g} s is unstable (critical estimate {:.4g} s); lower "
@@ -236,7 +316,26 @@ void Simulation::step() {
   ++steps_;
   if (created > 0 || ++steps_since_refresh_ >= static_cast<std::uint64_t>(options_.time_step_refresh))
     refresh_time_step();
+  if (shared) times_.communication += domain_.comm().seconds() - communication_before;
   governor_.step_took(seconds_since(start));
+}
+
+// The ranks' motions and events made one, the ghosts and shared positions brought up to date.
+void Simulation::agree_on_step(StepMotion& motion, LawEvents& events) {
+  std::vector<double> most = {motion.max_relative_travel, motion.max_rotation, motion.finite ? 0.0 : 1.0};
+  constexpr double none = -std::numeric_limits<double>::infinity();  // max(x, -inf) is x, bit for bit
+  for (std::uint32_t i : shared_)
+    for (int d = 0; d < 3; ++d) most.push_back(domain_.owns(i) ? particles_.position[i][d] : none);
+  domain_.comm().max(most);
+  motion = {most[0], most[1], most[2] == 0};
+  for (std::size_t s = 0; s < shared_.size(); ++s)
+    particles_.position[shared_[s]] = {most[3 + 3 * s], most[4 + 3 * s], most[5 + 3 * s]};
+  std::int64_t counts[] = {static_cast<std::int64_t>(events.tensile), static_cast<std::int64_t>(events.shear),
+                           static_cast<std::int64_t>(events.created)};
+  domain_.comm().sum(counts);
+  events = {static_cast<std::uint64_t>(counts[0]), static_cast<std::uint64_t>(counts[1]),
+            static_cast<std::uint64_t>(counts[2])};
+  domain_.exchange_ghosts(particles_);
 }
 
 // Where a NaN first shows (the error path only: a serial scan): the first interaction whose force
@@ -259,10 +358,12 @@ void Simulation::measure_energy() {
   energy_requested_ = false;
   energy_.time = time_;
   energy_.elastic = elastic_energy();
-  energy_.kinetic = 0;
+  ExactSum kinetic;
   const Particles& p = particles_;
   const double half = 0.5 * dt_previous_;  // v(t) = v(t - dt/2) + dt/2 F(t)/m, the step that led to t
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::vector<std::uint32_t>* owned = domain_.owned();
+  for (std::size_t q = 0; q < domain_.owned_count(p.size()); ++q) {
+    const std::size_t i = owned ? (*owned)[q] : q;
     Vec3 v = p.velocity[i] + (half / p.mass[i]) * p.force[i];
     Vec3 w = p.angular_velocity[i] + (half / p.inertia[i]) * p.torque[i];
     if (p.group[i] > 0) {  // prescribed components move at their imposed velocity
@@ -271,31 +372,56 @@ void Simulation::measure_energy() {
         if (g.prescribe[k]) v[k] = ramp_ * g.velocity[k];
       if (g.fix_rotation) w = {};
     }
-    energy_.kinetic += 0.5 * p.mass[i] * norm2(v) + 0.5 * p.inertia[i] * norm2(w);
+    kinetic.add(0.5 * p.mass[i] * norm2(v) + 0.5 * p.inertia[i] * norm2(w));
   }
+  domain_.sum(&kinetic, 1);
+  energy_.kinetic = kinetic.value();
 }
 
 std::size_t Simulation::active_contacts() const {
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < candidates_.size(); ++k) n += model_->is_contact(candidates_.state(k));
-  return n;
+  std::int64_t n[] = {0};
+  for (std::size_t k = 0; k < candidates_.size(); ++k)
+    n[0] += candidate_counted_[k] && model_->is_contact(candidates_.state(k));
+  domain_.comm().sum(n);
+  return static_cast<std::size_t>(n[0]);
+}
+
+std::size_t Simulation::link_count() const {
+  std::int64_t n[] = {static_cast<std::int64_t>(std::count(link_counted_.begin(), link_counted_.end(), 1))};
+  domain_.comm().sum(n);
+  return static_cast<std::size_t>(n[0]);
 }
 
 double Simulation::elastic_energy() const {
-  double e = 0;
-  for (const InteractionList* list : {&links_, &candidates_})
+  ExactSum e;
+  for (const auto& [list, counted] : {std::pair{&links_, &link_counted_}, std::pair{&candidates_, &candidate_counted_}})
     for (std::size_t k = 0; k < list->size(); ++k) {
+      if (!(*counted)[k]) continue;
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e += model_->elastic_energy(*list, k, d);
+      e.add(model_->elastic_energy(*list, k, d));
     }
-  return e;
+  domain_.sum(&e, 1);
+  return e.value();
+}
+
+double Simulation::dissipated_energy() const {
+  ExactSum e;
+  for (std::size_t k = 0; k < links_.size(); ++k)
+    if (link_counted_[k]) e.add(model_->dissipated_energy(links_, k));
+  domain_.sum(&e, 1);
+  return e.value();
 }
 
 Vec3 Simulation::group_force(std::uint8_t group) const {
-  Vec3 f;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (particles_.group[i] == group) f += particles_.force[i];
-  return f;
+  ExactSum f[3];
+  const std::vector<std::uint32_t>* owned = domain_.owned();
+  for (std::size_t q = 0; q < domain_.owned_count(particles_.size()); ++q) {
+    const std::size_t i = owned ? (*owned)[q] : q;
+    if (particles_.group[i] != group) continue;
+    for (int d = 0; d < 3; ++d) f[d].add(particles_.force[i][d]);
+  }
+  domain_.sum(f, 3);
+  return {f[0].value(), f[1].value(), f[2].value()};
 }
 
 std::vector<double> Simulation::particle_damage() const {
@@ -308,7 +434,7 @@ std::vector<double> Simulation::particle_damage() const {
     }
   }
   for (std::size_t i = 0; i < broken.size(); ++i) broken[i] = total[i] > 0 ? broken[i] / total[i] : 0.0;
-  return broken;
+  return domain_.gather_values(broken);  // an owned particle has all its links here
 }
 
 }  // namespace cdem

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/pair_search.hpp"
 #include "laws/interaction.hpp"
 #include "laws/material.hpp"
+#include "solver/domain.hpp"
+#include "solver/integrator.hpp"
 #include "solver/interaction_list.hpp"
 #include "solver/interaction_model.hpp"
 #include "solver/particles.hpp"
@@ -31,6 +34,7 @@ struct SolverOptions {
 
 struct PhaseTimes {  // seconds, accumulated
   double detection = 0, laws = 0, gather = 0, integration = 0;
+  double communication = 0;  // with the other MPI ranks (waiting included), also inside the above
 };
 
 struct FailureCounts {
@@ -57,13 +61,17 @@ class Simulation {
  public:
   // links: the initial links of material.model's model (those of a bonded model whose state is 0
   // start as the model's new links); groups: velocity groups referred to by Particles::group (1-based).
+  // domain: the ranks that share the simulation and the owner of each particle (solver/domain.hpp);
+  // every rank constructs it with the same arguments. Links must then be sorted by (a, b).
   Simulation(Particles particles, InteractionList links, const Material& material, SolverOptions options,
-             std::vector<VelocityGroup> groups = {});
+             std::vector<VelocityGroup> groups = {}, Domain domain = {});
 
   // restore() replaces the whole evolving state, so that stepping on goes bitwise as the
   // simulation that took the snapshot would have; the material and options stay this one's.
   // Throws InputError when the snapshot does not fit (another particle count, an interaction
   // naming no particle, arrays of unequal lengths). A pending energy request is dropped.
+  // On several ranks both are collective and a snapshot holds the whole specimen, in the one-rank
+  // order: any rank count can restore it.
   SimulationSnapshot snapshot() const;
   void restore(const SimulationSnapshot& s);
 
@@ -85,11 +93,23 @@ class Simulation {
   double time_step() const { return dt_; }
   double critical_time_step() const { return dt_critical_; }
   std::uint64_t steps() const { return steps_; }
+  // On several ranks: the owned particles and the ghosts are current, the others as of the last
+  // gather_particles(); the lists hold the interactions of the owned particles.
   const Particles& particles() const { return particles_; }
   Particles& particles() { return particles_; }
   const InteractionList& links() const { return links_; }
   const InteractionList& candidates() const { return candidates_; }  // contact candidates (the Verlet list)
+  const Domain& domain() const { return domain_; }
+  // Makes every particle's state current on every rank (collective; nothing to do on one rank).
+  void gather_particles() { domain_.gather_particles(particles_); }
+  // These particles' positions are kept current on every rank, step after step (a platen's
+  // reference DE, read by the lab at each step).
+  void share_positions(std::vector<std::uint32_t> ids) { shared_ = std::move(ids); }
+
+  // The whole specimen's figures below are collective on several ranks, and the same bits on any
+  // rank count (exact sums, solver/domain.hpp).
   std::size_t active_contacts() const;
+  std::size_t link_count() const;
   std::uint64_t contacts_created() const { return contacts_created_; }  // since the start
   const FailureCounts& failures() const { return failures_; }
   const PhaseTimes& phase_times() const { return times_; }
@@ -107,20 +127,26 @@ class Simulation {
   const Energy& energy() const { return energy_; }
 
   double elastic_energy() const;   // recoverable energy held by all interactions, at x(t + dt)
+  double dissipated_energy() const;  // by the links since the start
   Vec3 group_force(std::uint8_t group) const;  // sum of interaction forces on a velocity group
   std::vector<double> particle_damage() const;  // broken / initial links of each particle
 
  private:
   std::string first_non_finite() const;
   bool verlet_needs_rebuild() const;
+  std::vector<SpherePair> candidate_pairs() const;
   void rebuild_candidates();
-  void evaluate(InteractionList& list, std::uint64_t& tensile, std::uint64_t& shear, std::uint64_t& created);
+  void adopt_lists();
+  void agree_on_step(StepMotion& motion, LawEvents& events);
   void gather();
   void measure_energy();
 
   Particles particles_;
   InteractionList links_, candidates_;
+  std::vector<std::uint8_t> link_counted_, candidate_counted_;  // 1: this rank counts it
   Adjacency link_adjacency_, candidate_adjacency_;
+  Domain domain_;
+  std::vector<std::uint32_t> shared_;
   Material material_;
   std::shared_ptr<const InteractionModel> model_;
   SolverOptions options_;

@@ -6,7 +6,7 @@
 namespace cdem {
 
 double critical_time_step(const Particles& p, const InteractionList* const* lists, int n_lists,
-                          const InteractionModel& model) {
+                          const InteractionModel& model, const std::vector<std::uint32_t>* subset) {
   const std::size_t n = p.size();
   std::vector<Vec3> k_trans(n), k_rot(n);
   for (int l = 0; l < n_lists; ++l) {
@@ -33,7 +33,9 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
     }
   }
   double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::size_t m = subset ? subset->size() : n;
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t i = subset ? (*subset)[q] : q;
     for (int ax = 0; ax < 3; ++ax) {
       if (k_trans[i][ax] > 0) ratio = std::min(ratio, p.mass[i] / k_trans[i][ax]);
       if (k_rot[i][ax] > 0) ratio = std::min(ratio, p.inertia[i] / k_rot[i][ax]);

@@ -1,0 +1,103 @@
+#include "parallel/mpi_communicator.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+
+namespace cdem {
+namespace {
+
+class Timed {
+ public:
+  explicit Timed(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Timed() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+template <class T>
+MPI_Datatype mpi_type();
+template <>
+MPI_Datatype mpi_type<double>() { return MPI_DOUBLE; }
+template <>
+MPI_Datatype mpi_type<std::uint32_t>() { return MPI_UINT32_T; }
+template <>
+MPI_Datatype mpi_type<std::uint8_t>() { return MPI_UINT8_T; }
+
+template <class T>
+std::vector<T> gather_all(std::span<const T> mine, int size) {
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(size), offsets(size + 1, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 0; r < size; ++r) offsets[r + 1] = offsets[r] + counts[r];
+  std::vector<T> all(static_cast<std::size_t>(offsets[size]));
+  MPI_Allgatherv(mine.data(), count, mpi_type<T>(), all.data(), counts.data(), offsets.data(), mpi_type<T>(),
+                 MPI_COMM_WORLD);
+  return all;
+}
+
+}  // namespace
+
+MpiCommunicator::MpiCommunicator() {
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+void MpiCommunicator::max(std::span<double> values) const {
+  const Timed t(seconds_);
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+}
+
+void MpiCommunicator::sum(std::span<std::int64_t> values) const {
+  const Timed t(seconds_);
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+}
+
+std::vector<double> MpiCommunicator::all_gather(std::span<const double> mine) const {
+  const Timed t(seconds_);
+  return gather_all(mine, size_);
+}
+std::vector<std::uint32_t> MpiCommunicator::all_gather(std::span<const std::uint32_t> mine) const {
+  const Timed t(seconds_);
+  return gather_all(mine, size_);
+}
+std::vector<std::uint8_t> MpiCommunicator::all_gather(std::span<const std::uint8_t> mine) const {
+  const Timed t(seconds_);
+  return gather_all(mine, size_);
+}
+
+void MpiCommunicator::exchange(std::span<const int> to, const std::vector<std::vector<double>>& out,
+                               std::span<const int> from, std::vector<std::vector<double>>& in) const {
+  const Timed t(seconds_);
+  std::vector<MPI_Request> requests;
+  requests.reserve(to.size() + from.size());
+  for (std::size_t k = 0; k < from.size(); ++k) {
+    requests.emplace_back();
+    MPI_Irecv(in[k].data(), static_cast<int>(in[k].size()), MPI_DOUBLE, from[k], 7, MPI_COMM_WORLD, &requests.back());
+  }
+  for (std::size_t k = 0; k < to.size(); ++k) {
+    requests.emplace_back();
+    MPI_Isend(out[k].data(), static_cast<int>(out[k].size()), MPI_DOUBLE, to[k], 7, MPI_COMM_WORLD, &requests.back());
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);  // OpenMP threads never call MPI
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void abort_all_ranks(int status) {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size > 1) MPI_Abort(MPI_COMM_WORLD, status);
+  MPI_Finalize();
+  std::exit(status);
+}
+
+}  // namespace cdem

@@ -1,0 +1,248 @@
+#include "solver/domain.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "core/error.hpp"
+
+namespace cdem {
+namespace {
+
+// One interaction as doubles: a, b, its constant, value and flag rows, its actions (indices and
+// flags are small integers: exact in a double).
+std::size_t record_size(const InteractionLayout& l) { return 2 + l.constants + l.values + l.flags + 9; }
+
+template <class T>
+T row_entry(const std::vector<T>& rows, std::size_t n_rows, std::size_t r, std::size_t k) {
+  return rows[(k / kLanes * n_rows + r) * kLanes + k % kLanes];
+}
+template <class T>
+T& row_entry(std::vector<T>& rows, std::size_t n_rows, std::size_t r, std::size_t k) {
+  return rows[(k / kLanes * n_rows + r) * kLanes + k % kLanes];
+}
+
+void pack_record(const InteractionList& list, std::size_t k, std::vector<double>& out) {
+  const InteractionLayout& l = list.layout;
+  out.push_back(list.a[k]);
+  out.push_back(list.b[k]);
+  for (std::size_t r = 0; r < l.constants; ++r) out.push_back(row_entry(list.constant_blocks, l.constants, r, k));
+  for (std::size_t r = 0; r < l.values; ++r) out.push_back(row_entry(list.history_values, l.values, r, k));
+  for (std::size_t r = 0; r < l.flags; ++r) out.push_back(row_entry(list.history_flags, l.flags, r, k));
+  for (const Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) {
+    const Vec3 x = (*v)[k];
+    out.insert(out.end(), {x.x, x.y, x.z});
+  }
+}
+
+void unpack_record(const double* x, InteractionList& list) {
+  const InteractionLayout& l = list.layout;
+  list.add_pair(static_cast<std::uint32_t>(x[0]), static_cast<std::uint32_t>(x[1]));
+  const std::size_t k = list.size() - 1;
+  x += 2;
+  for (std::size_t r = 0; r < l.constants; ++r) row_entry(list.constant_blocks, l.constants, r, k) = *x++;
+  for (std::size_t r = 0; r < l.values; ++r) row_entry(list.history_values, l.values, r, k) = *x++;
+  for (std::size_t r = 0; r < l.flags; ++r) row_entry(list.history_flags, l.flags, r, k) = static_cast<std::uint8_t>(*x++);
+  for (Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) {
+    v->set(k, {x[0], x[1], x[2]});
+    x += 3;
+  }
+}
+
+void copy_with_actions(const InteractionList& from, std::size_t k, InteractionList& to) {
+  to.append(from, k);
+  const std::size_t j = to.size() - 1;
+  to.force_b.set(j, from.force_b[k]);
+  to.torque_a.set(j, from.torque_a[k]);
+  to.torque_b.set(j, from.torque_b[k]);
+}
+
+}  // namespace
+
+std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank) {
+  const std::size_t n = positions.size();
+  if (ranks < 1 || ranks > std::numeric_limits<std::uint16_t>::max())
+    throw InputError(fmt::format("{} MPI ranks: expected 1 to {}", ranks, std::numeric_limits<std::uint16_t>::max()));
+  if (ranks > 1 && n < min_per_rank * static_cast<std::size_t>(ranks))
+    throw InputError(fmt::format("{} MPI ranks for {} particles: each rank needs at least {} particles of its own "
+                                 "(at most {} ranks here); run with fewer ranks (mpirun -n) or a larger specimen",
+                                 ranks, n, min_per_rank, std::max<std::size_t>(1, n / min_per_rank)));
+  std::vector<std::uint16_t> owner(n, 0);
+  if (ranks == 1 || n == 0) return owner;
+  Vec3 lo = positions[0], hi = positions[0];
+  for (const Vec3& x : positions)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], x[d]);
+      hi[d] = std::max(hi[d], x[d]);
+    }
+  int axis = 0;
+  for (int d = 1; d < 3; ++d)
+    if (hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    return positions[i][axis] < positions[j][axis] || (positions[i][axis] == positions[j][axis] && i < j);
+  });
+  for (std::size_t q = 0; q < n; ++q) owner[order[q]] = static_cast<std::uint16_t>(q * ranks / n);
+  return owner;
+}
+
+Domain::Domain() : comm_(serial_communicator()) {}
+
+Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner)
+    : comm_(std::move(comm)), owner_(std::move(owner)) {
+  const int size = comm_->size();
+  for (std::uint16_t r : owner_)
+    if (r >= size) throw std::logic_error(fmt::format("particle owner {} of {} ranks", r, size));
+  std::vector<std::vector<std::uint32_t>> of_rank(static_cast<std::size_t>(size));
+  for (std::uint32_t i = 0; i < owner_.size(); ++i) of_rank[owner_[i]].push_back(i);
+  owned_ = of_rank[static_cast<std::size_t>(rank())];
+  for (const auto& ids : of_rank) by_rank_.insert(by_rank_.end(), ids.begin(), ids.end());
+}
+
+InteractionList Domain::local_part(const InteractionList& list) const {
+  if (!distributed()) return list;
+  InteractionList out(list.layout);
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (owns(list.a[k]) || owns(list.b[k])) copy_with_actions(list, k, out);
+  return out;
+}
+
+std::vector<std::uint8_t> Domain::counted(const InteractionList& list) const {
+  std::vector<std::uint8_t> c(list.size(), 1);
+  if (distributed())
+    for (std::size_t k = 0; k < list.size(); ++k) c[k] = owns(std::min(list.a[k], list.b[k])) ? 1 : 0;
+  return c;
+}
+
+InteractionList Domain::whole_list(const InteractionList& local) const {
+  if (!distributed()) return local;
+  std::vector<double> mine;
+  const std::vector<std::uint8_t> count = counted(local);
+  for (std::size_t k = 0; k < local.size(); ++k)
+    if (count[k]) pack_record(local, k, mine);
+  const std::vector<double> all = comm_->all_gather(std::span<const double>(mine));
+  const std::size_t size = record_size(local.layout), m = all.size() / size;
+  InteractionList gathered(local.layout);
+  gathered.reserve(m);
+  for (std::size_t q = 0; q < m; ++q) unpack_record(all.data() + q * size, gathered);
+  std::vector<std::uint32_t> order(m);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    return gathered.a[i] < gathered.a[j] || (gathered.a[i] == gathered.a[j] && gathered.b[i] < gathered.b[j]);
+  });
+  InteractionList out(local.layout);
+  out.reserve(m);
+  for (std::uint32_t k : order) copy_with_actions(gathered, k, out);
+  return out;
+}
+
+void Domain::plan_ghosts(std::size_t n_particles, const InteractionList* const* lists, int n_lists) {
+  if (!distributed()) return;
+  std::vector<std::uint8_t> needed(n_particles, 0);
+  for (int l = 0; l < n_lists; ++l)
+    for (std::size_t k = 0; k < lists[l]->size(); ++k)
+      for (std::uint32_t i : {lists[l]->a[k], lists[l]->b[k]})
+        if (!owns(i)) needed[i] = 1;
+  const int size = comm_->size();
+  receive_.assign(static_cast<std::size_t>(size), {});
+  std::vector<std::uint32_t> request;  // count, then the ids: what this rank asks of the others
+  for (std::uint32_t i = 0; i < n_particles; ++i)
+    if (needed[i]) {
+      receive_[owner_[i]].push_back(i);
+      request.push_back(i);
+    }
+  ghost_count_ = request.size();
+  request.insert(request.begin(), static_cast<std::uint32_t>(request.size()));
+  const std::vector<std::uint32_t> all = comm_->all_gather(std::span<const std::uint32_t>(request));
+  send_.assign(static_cast<std::size_t>(size), {});
+  std::size_t at = 0;
+  for (int r = 0; r < size; ++r) {
+    const std::size_t count = all[at++];
+    for (std::size_t q = 0; q < count; ++q, ++at)
+      if (r != rank() && owns(all[at])) send_[static_cast<std::size_t>(r)].push_back(all[at]);
+  }
+  to_.clear();
+  from_.clear();
+  sent_count_ = 0;
+  for (int r = 0; r < size; ++r) {
+    if (!send_[static_cast<std::size_t>(r)].empty()) to_.push_back(r);
+    if (!receive_[static_cast<std::size_t>(r)].empty()) from_.push_back(r);
+    sent_count_ += send_[static_cast<std::size_t>(r)].size();
+  }
+}
+
+void Domain::exchange_ghosts(Particles& p) const {
+  if (!distributed()) return;
+  std::vector<std::vector<double>> out(to_.size()), in(from_.size());
+  for (std::size_t t = 0; t < to_.size(); ++t) {
+    auto& buf = out[t];
+    buf.reserve(9 * send_[static_cast<std::size_t>(to_[t])].size());
+    for (std::uint32_t i : send_[static_cast<std::size_t>(to_[t])])
+      for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) buf.insert(buf.end(), {v->x, v->y, v->z});
+  }
+  for (std::size_t f = 0; f < from_.size(); ++f) in[f].resize(9 * receive_[static_cast<std::size_t>(from_[f])].size());
+  comm_->exchange(to_, out, from_, in);
+  for (std::size_t f = 0; f < from_.size(); ++f) {
+    const double* x = in[f].data();
+    for (std::uint32_t i : receive_[static_cast<std::size_t>(from_[f])])
+      for (Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+        *v = {x[0], x[1], x[2]};
+        x += 3;
+      }
+  }
+}
+
+void Domain::gather_fields(std::span<std::vector<Vec3>* const> fields) const {
+  std::vector<double> mine;
+  mine.reserve(3 * fields.size() * owned_.size());
+  for (std::uint32_t i : owned_)
+    for (const std::vector<Vec3>* f : fields) mine.insert(mine.end(), {(*f)[i].x, (*f)[i].y, (*f)[i].z});
+  const std::vector<double> all = comm_->all_gather(std::span<const double>(mine));
+  const double* x = all.data();
+  for (std::uint32_t i : by_rank_)
+    for (std::vector<Vec3>* f : fields) {
+      (*f)[i] = {x[0], x[1], x[2]};
+      x += 3;
+    }
+}
+
+void Domain::gather_particles(Particles& p) const {
+  if (!distributed()) return;
+  std::vector<Vec3>* const fields[] = {&p.position, &p.velocity, &p.angular_velocity, &p.rotation, &p.force, &p.torque};
+  gather_fields(fields);
+}
+
+void Domain::gather_positions(Particles& p) const {
+  if (!distributed()) return;
+  std::vector<Vec3>* const fields[] = {&p.position};
+  gather_fields(fields);
+}
+
+std::vector<double> Domain::gather_values(const std::vector<double>& values) const {
+  if (!distributed()) return values;
+  std::vector<double> mine;
+  mine.reserve(owned_.size());
+  for (std::uint32_t i : owned_) mine.push_back(values[i]);
+  const std::vector<double> all = comm_->all_gather(std::span<const double>(mine));
+  std::vector<double> out(values.size(), 0.0);
+  for (std::size_t q = 0; q < by_rank_.size(); ++q) out[by_rank_[q]] = all[q];
+  return out;
+}
+
+void Domain::sum(ExactSum* sums, int count) const {
+  if (!distributed()) return;
+  constexpr std::size_t words = ExactSum::kDigits + 1;
+  std::vector<std::int64_t> digits(words * static_cast<std::size_t>(count));
+  for (int s = 0; s < count; ++s) {
+    const auto d = sums[s].digits();
+    std::copy(d.begin(), d.end(), digits.begin() + static_cast<std::ptrdiff_t>(words * static_cast<std::size_t>(s)));
+  }
+  comm_->sum(digits);
+  for (int s = 0; s < count; ++s)
+    sums[s] = ExactSum::from_digits(std::span<const std::int64_t>(digits).subspan(words * static_cast<std::size_t>(s), words));
+}
+
+}  // namespace cdem

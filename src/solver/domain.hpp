@@ -1,0 +1,84 @@
+// A simulation shared by several ranks (docs/design.md "MPI"). Each rank owns the particles of one
+// slab of the specimen; it evaluates every interaction that touches a particle it owns, so that a
+// link across two slabs is evaluated on both ranks, each keeping the same copy of its history, and
+// the forces on an owned particle are summed over its interactions in the order of the one-rank
+// list: the same bits on any rank count. The rank that owns an interaction's first particle (the
+// lower index) counts it: its events, its energy, its record in a checkpoint.
+//
+// Storage: every rank keeps the arrays of all particles, indexed as in the specimen; only the
+// owned particles and the ghosts (the other ends of the rank's interactions) are current each step.
+// A call that needs the whole specimen (a curve row, a snapshot, a checkpoint) gathers it first.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/communicator.hpp"
+#include "core/exact_sum.hpp"
+#include "core/vec3.hpp"
+#include "solver/interaction_list.hpp"
+#include "solver/particles.hpp"
+
+namespace cdem {
+
+// The slab of each particle: `ranks` slabs across the longest axis of the particles' bounding box,
+// each with n / ranks particles (ties by index). Throws InputError when a slab would hold fewer
+// than `min_per_rank` particles.
+std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank = 64);
+
+class Domain {
+ public:
+  // One rank owning everything.
+  Domain();
+  // owner: the rank of each particle (one entry per particle); comm->size() ranks.
+  Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner);
+
+  const Communicator& comm() const { return *comm_; }
+  std::shared_ptr<const Communicator> communicator() const { return comm_; }
+  bool distributed() const { return comm_->size() > 1; }
+  int rank() const { return comm_->rank(); }
+  bool owns(std::uint32_t i) const { return owner_.empty() || owner_[i] == rank(); }
+  const std::vector<std::uint16_t>& owner() const { return owner_; }
+  // The owned particles, ascending; null when this rank owns all (the loops then run 0..n-1).
+  const std::vector<std::uint32_t>* owned() const { return distributed() ? &owned_ : nullptr; }
+  std::size_t owned_count(std::size_t n) const { return distributed() ? owned_.size() : n; }
+
+  // The interactions of `list` that touch an owned particle, in their order (actions kept).
+  InteractionList local_part(const InteractionList& list) const;
+  // 1 for each interaction this rank counts (it owns its first particle).
+  std::vector<std::uint8_t> counted(const InteractionList& list) const;
+  // The whole list of the specimen from every rank's counted interactions, in (a, b) order (each
+  // rank's list is sorted so), on every rank. Collective.
+  InteractionList whole_list(const InteractionList& local) const;
+
+  // Ghosts: the particles of other ranks that this rank's lists name. Collective.
+  void plan_ghosts(std::size_t n_particles, const InteractionList* const* lists, int n_lists);
+  // Sends the owned particles' position, velocity and angular velocity to the ranks that hold them
+  // as ghosts, and takes the ghosts' from their owners. Collective.
+  void exchange_ghosts(Particles& p) const;
+  std::size_t ghost_count() const { return ghost_count_; }
+  std::size_t ghost_bytes_per_step() const { return 9 * sizeof(double) * (ghost_count_ + sent_count_); }
+
+  // Every particle's state current on every rank (position, velocities, rotation, force, torque).
+  void gather_particles(Particles& p) const;
+  // Only the positions. Collective.
+  void gather_positions(Particles& p) const;
+  // A value per particle, of which only the owned ones are right here, made right everywhere.
+  std::vector<double> gather_values(const std::vector<double>& values) const;
+
+  void sum(ExactSum* sums, int count) const;  // every rank gets the total of every rank's sums
+
+ private:
+  void gather_fields(std::span<std::vector<Vec3>* const> fields) const;
+
+  std::shared_ptr<const Communicator> comm_;
+  std::vector<std::uint16_t> owner_;
+  std::vector<std::uint32_t> owned_;
+  std::vector<std::uint32_t> by_rank_;  // every rank's owned particles, rank after rank: the gather order
+  std::vector<int> to_, from_;          // ghost exchange partners
+  std::vector<std::vector<std::uint32_t>> send_, receive_;
+  std::size_t ghost_count_ = 0, sent_count_ = 0;
+};
+
+}  // namespace cdem
