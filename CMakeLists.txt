@@ -162,6 +162,13 @@ if(CDEM_TESTS)
 
   add_test(NAME Install.RunsTheExamplesFromAnyFolder
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/install_test.sh ${CMAKE_BINARY_DIR})
+  if(CDEM_MPI)  # mpirun -n 1, 2, 3 against one process, and a checkpoint resumed on other rank counts
+    foreach(what ranks resume)
+      add_test(NAME Mpi.SameBitsOnAnyRankCount_${what}
+               COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/mpi_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${what})
+      set_tests_properties(Mpi.SameBitsOnAnyRankCount_${what} PROPERTIES TIMEOUT 600 PROCESSORS 2)
+    endforeach()
+  endif()
 
   # The stage boundaries hold: a header of a later stage is out of reach (each probe also compiles
   # where it may, so that a failure means the boundary and nothing else).

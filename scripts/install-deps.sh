@@ -6,6 +6,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libnanoflann-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev libcgal-dev
+  libopenmpi-dev openmpi-bin  # MPI ranks (CMake option CDEM_MPI, on by default)
   clang libclang-rt-dev   # scripts/fuzz.sh: libFuzzer (libclang-rt is only recommended by clang)
   libomp-dev              # scripts/fuzz.sh too: clang's omp.h and libomp (GCC's builds use libgomp)
   python3 python3-numpy python3-matplotlib python3-vtk9

@@ -24,7 +24,10 @@ if [ "$sanitize" = 1 ]; then
   dir=build-asan
   # The physics suite runs minutes of simulation (most of an hour under the sanitizers): the Release
   # pass covers it, and this one does not even build it.
-  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON)
+  # Without MPI (Open MPI's own allocations would read as leaks): that is the build without MPI
+  # checked, and the ranks of tests/solver/test_domain.cpp are threads, under the sanitizers too.
+  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON
+          -DCDEM_MPI=OFF)
   # Three end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
   # threads, a calibration that cannot reach its target, an elastic test at two rates): minutes of
   # this pass for code the other tests here already run under the sanitizers. The Release pass runs them.

@@ -7,8 +7,10 @@
 namespace cdem::testing {
 
 // 16 * cells_x particles; `coordination` below 12 leaves close pairs unlinked, so that contacts
-// form early. The same arguments always give the same simulation.
-inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x = 4, double coordination = 8) {
+// form early. The same arguments always give the same simulation. ranks: shared by that many
+// ranks, in slabs (solver/domain.hpp), when given.
+inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x = 4, double coordination = 8,
+                                std::shared_ptr<const Communicator> ranks = nullptr) {
   const Material m;
   const SpherePacking packing = fcc_packing(cells_x, 2, 2, 0.02, 0.005, 0.0075, 0.08, 5);
   AssemblyOptions ao;
@@ -19,7 +21,9 @@ inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x =
   low.velocity = {3.0, 0, 0};
   high.velocity = {-3.0, 0, 0};
   low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
-  return Simulation(particles_of(a, 3900, true), intact_links(a, m), m, options, {low, high});
+  Domain domain;
+  if (ranks) domain = Domain(ranks, slab_owners(a.spheres.centre, ranks->size(), 1));
+  return Simulation(particles_of(a, 3900, true), intact_links(a, m), m, options, {low, high}, std::move(domain));
 }
 
 }  // namespace cdem::testing
