@@ -21,7 +21,7 @@ void add_law_command(CLI::App& app, Ranks ranks) {
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_common_options(*cmd, opt->common);
   cmd->callback([opt, ranks] {
-    require_one_rank(ranks, "law");
+    if (ranks->rank() != 0) return;  // two spheres: the first rank drives them, the others wait
     apply_threads(opt->common);
     const LawCase law = load_law_case(opt->file, opt->common.overrides);
     ensure_directory(opt->out_dir);

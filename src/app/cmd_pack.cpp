@@ -27,7 +27,7 @@ void add_pack_command(CLI::App& app, Ranks ranks) {
   cmd->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_common_options(*cmd, opt->common);
   cmd->callback([opt, ranks] {
-    require_one_rank(ranks, "pack");
+    if (ranks->rank() != 0) return;  // the packing is serial: under mpirun the first rank makes it, the others wait
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
     SpecimenBuild b = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); });

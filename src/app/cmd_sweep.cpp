@@ -81,7 +81,9 @@ void plot_overlays(const std::string& dir, const std::vector<SweepAxis>& axes, c
   }
 }
 
-void run_sweep(const SweepOptions& o) {
+// ranks: every rank runs the sweep alike, each run shared over them; the first writes and prints.
+void run_sweep(const SweepOptions& o, const Ranks& ranks) {
+  const bool writes = ranks->rank() == 0;
   std::vector<SweepAxis> axes;
   for (const std::string& v : o.vary) axes.push_back(parse_vary(v));
   const auto grid = sweep_grid(axes);
@@ -105,39 +107,44 @@ void run_sweep(const SweepOptions& o) {
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const std::string name = sweep_run_name(i, axes, grid[i]);
     RunRequest request = o.base;
+    request.ranks = ranks;
     request.out_dir = o.base.out_dir + "/" + name;
     request.overrides = o.common.overrides;
     for (const std::string& s : sweep_overrides(axes, grid[i])) request.overrides.push_back(s);
     std::string what;
     for (std::size_t k = 0; k < axes.size(); ++k) what += fmt::format("{}{}", k ? " " : "", sweep_overrides(axes, grid[i])[k]);
-    fmt::print(stderr, "sweep: run {}/{} ({}) -> {}\n", i + 1, grid.size(), what, request.out_dir);
+    if (writes) fmt::print(stderr, "sweep: run {}/{} ({}) -> {}\n", i + 1, grid.size(), what, request.out_dir);
     const auto start = Clock::now();
     try {
       const RunOutcome outcome = run_case(request);
       const auto rows = records_of(name, grid[i], outcome.summary);
       std::string line;
       for (const SweepRecord& r : rows) line += fmt::format("{}{}", line.empty() ? "" : "; ", short_result(r));
-      fmt::print(stderr, "sweep: run {}/{} done in {:.1f} s: {}\n", i + 1, grid.size(),
-                 seconds_since(start), line);
+      if (writes)
+        fmt::print(stderr, "sweep: run {}/{} done in {:.1f} s: {}\n", i + 1, grid.size(), seconds_since(start), line);
       records.insert(records.end(), rows.begin(), rows.end());
     } catch (const Interrupted&) {
       throw;  // the run wrote its checkpoint: the sweep stops there, --resume goes on
     } catch (const std::exception& e) {  // RunError, or an InputError only the specimen shows (an unreachable Z)
       failed = true;
       bad_input = bad_input || dynamic_cast<const InputError*>(&e) != nullptr;
-      fmt::print(stderr, "sweep: run {}/{} failed: {}\n", i + 1, grid.size(), e.what());
+      if (writes) fmt::print(stderr, "sweep: run {}/{} failed: {}\n", i + 1, grid.size(), e.what());
       SweepRecord r;
       r.run = name;
       r.values = grid[i];
       r.error = e.what();
       records.push_back(std::move(r));
     }
-    write_file_atomically(o.base.out_dir + "/sweep.csv", sweep_csv(axes, records));
-    write_file_atomically(o.base.out_dir + "/sweep.md", sweep_markdown(axes, records));
+    if (writes) {
+      write_file_atomically(o.base.out_dir + "/sweep.csv", sweep_csv(axes, records));
+      write_file_atomically(o.base.out_dir + "/sweep.md", sweep_markdown(axes, records));
+    }
   }
-  plot_overlays(o.base.out_dir, axes, records);
-  fmt::print("sweep: {} runs in {:.1f} s -> {}/sweep.csv, sweep.md, <test>_curves.png\n", grid.size(),
-             seconds_since(t0), o.base.out_dir);
+  if (writes) {
+    plot_overlays(o.base.out_dir, axes, records);
+    fmt::print("sweep: {} runs in {:.1f} s -> {}/sweep.csv, sweep.md, <test>_curves.png\n", grid.size(),
+               seconds_since(t0), o.base.out_dir);
+  }
   if (bad_input) throw InputError("some runs of the sweep had bad input (sweep.csv says which and why)");
   if (failed) throw RunError("some runs of the sweep failed (sweep.csv says which and why)");
 }
@@ -160,10 +167,9 @@ void add_sweep_command(CLI::App& app, Ranks ranks) {
   cmd->add_flag("-q,--quiet", opt->base.quiet, "Only the sweep's own lines on stderr (no progress of each run)");
   add_common_options(*cmd, opt->common);
   cmd->callback([opt, ranks] {
-    require_one_rank(ranks, "sweep");
     apply_threads(opt->common);
     install_interrupt_handlers();  // a signal now checkpoints the running test (pack, law, bench: no work to save)
-    run_sweep(*opt);
+    run_sweep(*opt, ranks);
   });
 }
 

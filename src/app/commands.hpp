@@ -18,8 +18,9 @@ struct CommonOptions {
 void add_common_options(CLI::App& cmd, CommonOptions& common);
 void apply_threads(const CommonOptions& common);
 
-// The MPI ranks of this process's run (one without MPI, or outside mpirun): `run` and `bench`
-// share their simulation over them; the other commands run on one rank and say so otherwise.
+// The MPI ranks of this process's run (one without MPI, or outside mpirun): `run`, `sweep` and
+// `bench` share their simulations over them; `pack` and `law` run on the first rank while the
+// others wait; `calibrate` refuses more than one (require_one_rank).
 using Ranks = std::shared_ptr<const Communicator>;
 void require_one_rank(const Ranks& ranks, const char* command);
 

@@ -17,10 +17,12 @@ void ProgressReporter::row(const UniaxialTest& test, const CurveRow& row) {
   if (quiet_ || every_ <= 0) return;
   const auto now = Clock::now();
   const double wall = std::chrono::duration<double>(now - last_).count();
+  const double communication = test.simulation().phase_times().communication;
   if (first_) {
     first_ = false;
     last_ = now;
     last_steps_ = row.steps;
+    last_communication_ = communication;
     return;
   }
   if (wall < every_) return;
@@ -28,15 +30,20 @@ void ProgressReporter::row(const UniaxialTest& test, const CurveRow& row) {
   const double dt = test.simulation().time_step();
   const double steps_to_max = (test.max_strain() - row.strain_axial) / (test.strain_rate() * dt);
   const double mean = 0.5 * (row.reaction_low + row.reaction_high);
+  const std::string mpi = test.simulation().domain().distributed()
+                              ? fmt::format(" (MPI {:.3g} ms/step)", 1e3 * (communication - last_communication_) /
+                                                                         static_cast<double>(row.steps - last_steps_))
+                              : "";
   fmt::print(stderr,
              "{}: strain {:.4e} (stop at {:.3g} or after the peak), stress {:.4g} MPa (peak {:.4g}), Ek/Ee {:.2g}, "
-             "platen reactions differ {:.2g} %, broken links {}, step {} at {:.0f} steps/s, at most {:.0f} s left\n",
+             "platen reactions differ {:.2g} %, broken links {}, step {} at {:.0f} steps/s{}, at most {:.0f} s left\n",
              name_, row.strain_axial, test.max_strain(), row.stress_axial * 1e-6, test.peak_stress() * 1e-6,
              row.elastic_energy > 0 ? row.kinetic_energy / row.elastic_energy : 0.0,
              mean != 0 ? 100 * std::abs(row.reaction_low - row.reaction_high) / std::abs(mean) : 0.0,
-             row.broken_links(), row.steps, rate, rate > 0 ? steps_to_max / rate : 0.0);
+             row.broken_links(), row.steps, rate, mpi, rate > 0 ? steps_to_max / rate : 0.0);
   last_ = now;
   last_steps_ = row.steps;
+  last_communication_ = communication;
 }
 
 void print_test_end(const std::string& name, const TestResult& r, const PhaseTimes& t, const RunTimer& timer,

@@ -23,6 +23,7 @@ class ProgressReporter {
   bool quiet_;
   std::chrono::steady_clock::time_point last_;
   std::uint64_t last_steps_ = 0;
+  double last_communication_ = 0;  // MPI seconds at the last line
   bool first_ = true;
 };
 
