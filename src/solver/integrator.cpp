@@ -15,20 +15,17 @@ inline double damped_rate(double load, double rate, double inv_mass, double dt, 
   return rate + dt * (load - damping * std::abs(load) * sign) * inv_mass;
 }
 
-}  // namespace
-
-StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
-                              double local_damping, long min_parallel_items, int threads,
-                              const std::vector<std::uint32_t>* subset) {
-  const long n = static_cast<long>(subset ? subset->size() : p.size());
-  const std::uint32_t* const ids = subset ? subset->data() : nullptr;
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+// The loop over particles index(0), ..., index(n - 1): a template, so that the loop over all of
+// them compiles as it did before ranks had subsets (an index read per particle cost 7 % there).
+template <class Index>
+StepMotion integrate_each(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
+                          double local_damping, long n, Index index, long min_parallel_items, int team) {
   double max_travel = 0, max_rotation = 0;
   bool finite = true;
 #pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite) \
     if (n > min_parallel_items) num_threads(team)
   for (long q = 0; q < n; ++q) {
-    const std::size_t i = ids ? ids[q] : static_cast<std::size_t>(q);
+    const std::size_t i = index(q);
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
     const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
     Vec3& v = p.velocity[i];
@@ -50,6 +47,20 @@ StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& gr
     finite = finite && is_finite(v) && is_finite(w) && is_finite(p.position[i]);
   }
   return {max_travel, max_rotation, finite};
+}
+
+}  // namespace
+
+StepMotion integrate_leapfrog(Particles& p, const std::vector<VelocityGroup>& groups, double ramp, double dt,
+                              double local_damping, long min_parallel_items, int threads,
+                              const std::vector<std::uint32_t>* subset) {
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  if (subset == nullptr)
+    return integrate_each(p, groups, ramp, dt, local_damping, static_cast<long>(p.size()),
+                          [](long q) { return static_cast<std::size_t>(q); }, min_parallel_items, team);
+  const std::uint32_t* const ids = subset->data();
+  return integrate_each(p, groups, ramp, dt, local_damping, static_cast<long>(subset->size()),
+                        [ids](long q) { return static_cast<std::size_t>(ids[q]); }, min_parallel_items, team);
 }
 
 }  // namespace cdem
