@@ -20,6 +20,11 @@ class Communicator {
   // In place, element-wise over the ranks; every rank gets the result.
   virtual void max(std::span<double> values) const = 0;
   virtual void sum(std::span<std::int64_t> values) const = 0;
+  // Both at once: one round of messages where two would wait twice (the solver's one per step).
+  virtual void max_and_sum(std::span<double> maxima, std::span<std::int64_t> sums) const {
+    max(maxima);
+    sum(sums);
+  }
 
   // Every rank's `mine`, in rank order, on every rank (counts may differ between ranks).
   virtual std::vector<double> all_gather(std::span<const double> mine) const = 0;

@@ -2,7 +2,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cstdlib>
 
 namespace cdem {
@@ -54,6 +56,50 @@ void MpiCommunicator::max(std::span<double> values) const {
 void MpiCommunicator::sum(std::span<std::int64_t> values) const {
   const Timed t(seconds_);
   MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+}
+
+namespace {
+
+// The buffer of max_and_sum: the two counts, the maxima, the sums (8 bytes each).
+void max_then_sum(void* in, void* inout, int* bytes, MPI_Datatype*) {
+  std::int64_t counts[2];
+  std::memcpy(counts, in, sizeof counts);
+  const char* x = static_cast<const char*>(in) + sizeof counts;
+  char* y = static_cast<char*>(inout) + sizeof counts;
+  for (std::int64_t k = 0; k < counts[0]; ++k, x += 8, y += 8) {
+    double a, b;
+    std::memcpy(&a, x, 8);
+    std::memcpy(&b, y, 8);
+    b = std::max(a, b);
+    std::memcpy(y, &b, 8);
+  }
+  for (std::int64_t k = 0; k < counts[1]; ++k, x += 8, y += 8) {
+    std::int64_t a, b;
+    std::memcpy(&a, x, 8);
+    std::memcpy(&b, y, 8);
+    b += a;
+    std::memcpy(y, &b, 8);
+  }
+  (void)bytes;
+}
+
+}  // namespace
+
+void MpiCommunicator::max_and_sum(std::span<double> maxima, std::span<std::int64_t> sums) const {
+  const Timed t(seconds_);
+  static MPI_Op op = [] {
+    MPI_Op o;
+    MPI_Op_create(&max_then_sum, 1, &o);
+    return o;
+  }();
+  const std::int64_t counts[2] = {static_cast<std::int64_t>(maxima.size()), static_cast<std::int64_t>(sums.size())};
+  std::vector<char> buffer(sizeof counts + 8 * (maxima.size() + sums.size()));
+  std::memcpy(buffer.data(), counts, sizeof counts);
+  std::memcpy(buffer.data() + sizeof counts, maxima.data(), 8 * maxima.size());
+  std::memcpy(buffer.data() + sizeof counts + 8 * maxima.size(), sums.data(), 8 * sums.size());
+  MPI_Allreduce(MPI_IN_PLACE, buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, op, MPI_COMM_WORLD);
+  std::memcpy(maxima.data(), buffer.data() + sizeof counts, 8 * maxima.size());
+  std::memcpy(sums.data(), buffer.data() + sizeof counts + 8 * maxima.size(), 8 * sums.size());
 }
 
 std::vector<double> MpiCommunicator::all_gather(std::span<const double> mine) const {

@@ -11,6 +11,7 @@ class MpiCommunicator final : public Communicator {
   int size() const override { return size_; }
   void max(std::span<double> values) const override;
   void sum(std::span<std::int64_t> values) const override;
+  void max_and_sum(std::span<double> maxima, std::span<std::int64_t> sums) const override;
   std::vector<double> all_gather(std::span<const double> mine) const override;
   std::vector<std::uint32_t> all_gather(std::span<const std::uint32_t> mine) const override;
   std::vector<std::uint8_t> all_gather(std::span<const std::uint8_t> mine) const override;

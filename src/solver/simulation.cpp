@@ -125,6 +125,7 @@ void Simulation::adopt_lists() {
   const InteractionList* lists[] = {&links_, &candidates_};
   domain_.plan_ghosts(particles_.size(), lists, 2);
   domain_.exchange_ghosts(particles_);
+  rebuild_due_ = options_.detect_contacts && !position_at_build_.empty() && verlet_needs_rebuild();
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
@@ -169,6 +170,15 @@ void Simulation::refresh_time_step() {
 }
 
 bool Simulation::verlet_needs_rebuild() const {
+  const bool any = moved_half_skin();
+  if (!domain_.distributed()) return any;
+  double most[] = {any ? 1.0 : 0.0};
+  domain_.comm().max(most);
+  return most[0] != 0;
+}
+
+// Whether a particle of this rank has moved half the Verlet skin since the list was built.
+bool Simulation::moved_half_skin() const {
   const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
   const std::vector<std::uint32_t>* owned = domain_.owned();
   const long n = static_cast<long>(domain_.owned_count(particles_.size()));
@@ -179,9 +189,7 @@ bool Simulation::verlet_needs_rebuild() const {
     const std::size_t i = owned ? (*owned)[q] : static_cast<std::size_t>(q);
     rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
   }
-  double any[] = {static_cast<double>(rebuild)};
-  domain_.comm().max(any);
-  return any[0] != 0;
+  return rebuild != 0;
 }
 
 // The pairs within reach of the owned particles, in (a, b) order: on several ranks, the search
@@ -276,11 +284,11 @@ void Simulation::step() {
   const auto start = Clock::now();
   const double communication_before = domain_.comm().seconds();
   auto t0 = start;
-  if (options_.detect_contacts && verlet_needs_rebuild()) rebuild_candidates();
+  const bool shared = domain_.distributed();
+  if (options_.detect_contacts && (shared ? rebuild_due_ : verlet_needs_rebuild())) rebuild_candidates();
   times_.detection += seconds_since(t0);
 
   t0 = Clock::now();
-  const bool shared = domain_.distributed();
   LawEvents events = model_->evaluate(links_, particles_, dt_previous_, governor_.threads(), options_.min_parallel_items,
                                       shared ? link_counted_.data() : nullptr);
   if (options_.detect_contacts)
@@ -320,19 +328,22 @@ void Simulation::step() {
   governor_.step_took(seconds_since(start));
 }
 
-// The ranks' motions and events made one, the ghosts and shared positions brought up to date.
+// The ranks' motions and events made one, whether the next step rebuilds the Verlet list decided,
+// the ghosts and shared positions brought up to date: one reduction and one exchange a step.
 void Simulation::agree_on_step(StepMotion& motion, LawEvents& events) {
-  std::vector<double> most = {motion.max_relative_travel, motion.max_rotation, motion.finite ? 0.0 : 1.0};
+  const bool moved = options_.detect_contacts && moved_half_skin();
+  std::vector<double> most = {motion.max_relative_travel, motion.max_rotation, motion.finite ? 0.0 : 1.0,
+                              moved ? 1.0 : 0.0};
   constexpr double none = -std::numeric_limits<double>::infinity();  // max(x, -inf) is x, bit for bit
   for (std::uint32_t i : shared_)
     for (int d = 0; d < 3; ++d) most.push_back(domain_.owns(i) ? particles_.position[i][d] : none);
-  domain_.comm().max(most);
-  motion = {most[0], most[1], most[2] == 0};
-  for (std::size_t s = 0; s < shared_.size(); ++s)
-    particles_.position[shared_[s]] = {most[3 + 3 * s], most[4 + 3 * s], most[5 + 3 * s]};
   std::int64_t counts[] = {static_cast<std::int64_t>(events.tensile), static_cast<std::int64_t>(events.shear),
                            static_cast<std::int64_t>(events.created)};
-  domain_.comm().sum(counts);
+  domain_.comm().max_and_sum(most, counts);
+  motion = {most[0], most[1], most[2] == 0};
+  rebuild_due_ = most[3] != 0;
+  for (std::size_t s = 0; s < shared_.size(); ++s)
+    particles_.position[shared_[s]] = {most[4 + 3 * s], most[5 + 3 * s], most[6 + 3 * s]};
   events = {static_cast<std::uint64_t>(counts[0]), static_cast<std::uint64_t>(counts[1]),
             static_cast<std::uint64_t>(counts[2])};
   domain_.exchange_ghosts(particles_);

@@ -133,7 +133,8 @@ class Simulation {
 
  private:
   std::string first_non_finite() const;
-  bool verlet_needs_rebuild() const;
+  bool verlet_needs_rebuild() const;  // collective
+  bool moved_half_skin() const;
   std::vector<SpherePair> candidate_pairs() const;
   void rebuild_candidates();
   void adopt_lists();
@@ -147,6 +148,7 @@ class Simulation {
   Adjacency link_adjacency_, candidate_adjacency_;
   Domain domain_;
   std::vector<std::uint32_t> shared_;
+  bool rebuild_due_ = false;  // several ranks: the last step's verdict of verlet_needs_rebuild()
   Material material_;
   std::shared_ptr<const InteractionModel> model_;
   SolverOptions options_;
