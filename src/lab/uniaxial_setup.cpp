@@ -76,7 +76,7 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     g->fix_rotation = fixed;
   }
   Domain domain;
-  if (ranks && ranks->size() > 1) domain = Domain(ranks, slab_owners(a.spheres.centre, ranks->size()));
+  if (ranks && ranks->size() > 1) domain = Domain::slabs(ranks, a.spheres.centre);
   return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high},
                     std::move(domain));
 }

@@ -61,6 +61,19 @@ void copy_with_actions(const InteractionList& from, std::size_t k, InteractionLi
 
 }  // namespace
 
+int longest_axis(const std::vector<Vec3>& positions) {
+  Vec3 lo = positions[0], hi = positions[0];
+  for (const Vec3& x : positions)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], x[d]);
+      hi[d] = std::max(hi[d], x[d]);
+    }
+  int axis = 0;
+  for (int d = 1; d < 3; ++d)
+    if (hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
+  return axis;
+}
+
 std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank) {
   const std::size_t n = positions.size();
   if (ranks < 1 || ranks > std::numeric_limits<std::uint16_t>::max())
@@ -71,15 +84,7 @@ std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int r
                                  ranks, n, min_per_rank, std::max<std::size_t>(1, n / min_per_rank)));
   std::vector<std::uint16_t> owner(n, 0);
   if (ranks == 1 || n == 0) return owner;
-  Vec3 lo = positions[0], hi = positions[0];
-  for (const Vec3& x : positions)
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], x[d]);
-      hi[d] = std::max(hi[d], x[d]);
-    }
-  int axis = 0;
-  for (int d = 1; d < 3; ++d)
-    if (hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
+  const int axis = longest_axis(positions);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
@@ -91,15 +96,120 @@ std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int r
 
 Domain::Domain() : comm_(serial_communicator()) {}
 
-Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner)
-    : comm_(std::move(comm)), owner_(std::move(owner)) {
+Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner) : comm_(std::move(comm)) {
+  set_owners(std::move(owner));
+}
+
+void Domain::set_owners(std::vector<std::uint16_t> owner) {
+  owner_ = std::move(owner);
   const int size = comm_->size();
   for (std::uint16_t r : owner_)
     if (r >= size) throw std::logic_error(fmt::format("particle owner {} of {} ranks", r, size));
   std::vector<std::vector<std::uint32_t>> of_rank(static_cast<std::size_t>(size));
   for (std::uint32_t i = 0; i < owner_.size(); ++i) of_rank[owner_[i]].push_back(i);
   owned_ = of_rank[static_cast<std::size_t>(rank())];
+  by_rank_.clear();
   for (const auto& ids : of_rank) by_rank_.insert(by_rank_.end(), ids.begin(), ids.end());
+}
+
+Domain Domain::slabs(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
+                     std::size_t min_per_rank) {
+  const int size = comm->size();
+  Domain d(comm, slab_owners(positions, size, min_per_rank));
+  if (size == 1 || positions.empty()) return d;
+  d.axis_ = longest_axis(positions);
+  std::vector<double> lo(static_cast<std::size_t>(size), std::numeric_limits<double>::infinity());
+  std::vector<double> hi(static_cast<std::size_t>(size), -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    lo[d.owner_[i]] = std::min(lo[d.owner_[i]], positions[i][d.axis_]);
+    hi[d.owner_[i]] = std::max(hi[d.owner_[i]], positions[i][d.axis_]);
+  }
+  for (int r = 0; r + 1 < size; ++r) d.cuts_.push_back(0.5 * (hi[static_cast<std::size_t>(r)] + lo[static_cast<std::size_t>(r) + 1]));
+  return d;
+}
+
+std::size_t Domain::migrate(Particles& p, InteractionList& links, InteractionList& candidates) {
+  if (!distributed() || cuts_.empty()) return 0;
+  // Where each particle belongs now: the same verdict on every rank (the positions are gathered).
+  // A particle on a cut stays; one strictly past a cut of its slab goes to the slab it lies in.
+  std::vector<std::uint16_t> next = owner_;
+  std::vector<std::uint32_t> movers;
+  const int last = comm_->size() - 1;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const double x = p.position[i][axis_];
+    const int r = owner_[i];
+    const bool below = r > 0 && x < cuts_[static_cast<std::size_t>(r) - 1];
+    const bool above = r < last && x > cuts_[static_cast<std::size_t>(r)];
+    if (!below && !above) continue;
+    next[i] = static_cast<std::uint16_t>(std::lower_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
+    movers.push_back(i);
+  }
+  if (movers.empty()) return 0;
+  // The movers' velocities and rotation from their old owners; their interactions, which the old
+  // owner holds all of, to every rank (each keeps those it now needs).
+  std::vector<double> state, records;
+  std::vector<std::uint8_t> moving(p.size(), 0);
+  for (std::uint32_t i : movers) moving[i] = 1;
+  for (std::uint32_t i : movers)
+    if (owns(i))
+      for (const Vec3* v : {&p.velocity[i], &p.angular_velocity[i], &p.rotation[i]}) state.insert(state.end(), {v->x, v->y, v->z});
+  const InteractionList* lists[] = {&links, &candidates};
+  for (int l = 0; l < 2; ++l)
+    for (std::size_t k = 0; k < lists[l]->size(); ++k) {
+      const std::uint32_t a = lists[l]->a[k], b = lists[l]->b[k];
+      const bool mine = (moving[a] && owns(a)) || (moving[b] && owns(b));
+      if (!mine) continue;
+      records.push_back(l);
+      pack_record(*lists[l], k, records);
+    }
+  const std::vector<double> all_state = comm_->all_gather(std::span<const double>(state));
+  const std::vector<double> all_records = comm_->all_gather(std::span<const double>(records));
+  const double* x = all_state.data();
+  for (int r = 0; r <= last; ++r)
+    for (std::uint32_t i : movers)
+      if (owner_[i] == r)
+        for (Vec3* v : {&p.velocity[i], &p.angular_velocity[i], &p.rotation[i]}) {
+          *v = {x[0], x[1], x[2]};
+          x += 3;
+        }
+  set_owners(std::move(next));
+  migrations_ += movers.size();
+  InteractionList* targets[] = {&links, &candidates};
+  for (int l = 0; l < 2; ++l) {
+    InteractionList arrived(targets[l]->layout);
+    const std::size_t size = record_size(targets[l]->layout);
+    for (std::size_t at = 0; at < all_records.size(); at += 1 + size)
+      if (static_cast<int>(all_records[at]) == l) unpack_record(all_records.data() + at + 1, arrived);
+    *targets[l] = merge_local(*targets[l], arrived);
+  }
+  return movers.size();
+}
+
+// The interactions of `held` and `arrived` that touch an owned particle, each pair once (the copy
+// held here first: both copies are the same), in (a, b) order. `held` is in that order already.
+InteractionList Domain::merge_local(const InteractionList& held, const InteractionList& arrived) const {
+  std::vector<std::uint32_t> order(arrived.size());
+  std::iota(order.begin(), order.end(), 0u);
+  const auto before = [](const InteractionList& x, std::size_t i, const InteractionList& y, std::size_t j) {
+    return x.a[i] < y.a[j] || (x.a[i] == y.a[j] && x.b[i] < y.b[j]);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return before(arrived, i, arrived, j); });
+  InteractionList out(held.layout);
+  out.reserve(held.size() + arrived.size());
+  const auto keep = [&](const InteractionList& from, std::size_t k) {
+    const bool touches = owns(from.a[k]) || owns(from.b[k]);
+    const bool repeated = out.size() > 0 && out.a.back() == from.a[k] && out.b.back() == from.b[k];
+    if (touches && !repeated) copy_with_actions(from, k, out);
+  };
+  std::size_t h = 0, q = 0;
+  while (h < held.size() || q < order.size()) {
+    const bool take_held = q == order.size() || (h < held.size() && !before(arrived, order[q], held, h));
+    if (take_held)
+      keep(held, h++);
+    else
+      keep(arrived, order[q++]);
+  }
+  return out;
 }
 
 InteractionList Domain::local_part(const InteractionList& list) const {

@@ -26,13 +26,19 @@ namespace cdem {
 // each with n / ranks particles (ties by index). Throws InputError when a slab would hold fewer
 // than `min_per_rank` particles.
 std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank = 64);
+int longest_axis(const std::vector<Vec3>& positions);  // 0, 1 or 2 (x first on a tie); positions not empty
 
 class Domain {
  public:
   // One rank owning everything.
   Domain();
-  // owner: the rank of each particle (one entry per particle); comm->size() ranks.
+  // owner: the rank of each particle (one entry per particle); comm->size() ranks. Particles keep
+  // their rank (no migration).
   Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner);
+  // The slabs of slab_owners, whose particles migrate: a particle that crosses the plane halfway
+  // between two slabs (along the slabs' axis) goes to the rank beyond it, with its interactions.
+  static Domain slabs(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
+                      std::size_t min_per_rank = 64);
 
   const Communicator& comm() const { return *comm_; }
   std::shared_ptr<const Communicator> communicator() const { return comm_; }
@@ -51,6 +57,12 @@ class Domain {
   // The whole list of the specimen from every rank's counted interactions, in (a, b) order (each
   // rank's list is sorted so), on every rank. Collective.
   InteractionList whole_list(const InteractionList& local) const;
+
+  // Every particle past a cut to the rank of its slab, with its velocities and rotation, and each
+  // rank's lists completed with the interactions of its new particles (the positions must be
+  // current everywhere). Returns how many particles changed rank. Collective.
+  std::size_t migrate(Particles& p, InteractionList& links, InteractionList& candidates);
+  std::uint64_t migrations() const { return migrations_; }  // since the start
 
   // Ghosts: the particles of other ranks that this rank's lists name. Collective.
   void plan_ghosts(std::size_t n_particles, const InteractionList* const* lists, int n_lists);
@@ -72,8 +84,14 @@ class Domain {
  private:
   void gather_fields(std::span<std::vector<Vec3>* const> fields) const;
 
+  void set_owners(std::vector<std::uint16_t> owner);
+  InteractionList merge_local(const InteractionList& held, const InteractionList& arrived) const;
+
   std::shared_ptr<const Communicator> comm_;
   std::vector<std::uint16_t> owner_;
+  int axis_ = 0;
+  std::vector<double> cuts_;  // between slab r and r + 1; empty: no migration
+  std::uint64_t migrations_ = 0;
   std::vector<std::uint32_t> owned_;
   std::vector<std::uint32_t> by_rank_;  // every rank's owned particles, rank after rank: the gather order
   std::vector<int> to_, from_;          // ghost exchange partners

@@ -227,6 +227,8 @@ std::vector<SpherePair> Simulation::candidate_pairs() const {
 
 void Simulation::rebuild_candidates() {
   domain_.gather_positions(particles_);  // the search looks at every particle near the slab
+  if (domain_.migrate(particles_, links_, candidates_) > 0)
+    link_adjacency_.build(particles_.size(), links_);  // linked() below reads the new links
   const auto pairs = candidate_pairs();
   InteractionList next(model_->layout());
   next.reserve(pairs.size());

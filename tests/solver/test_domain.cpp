@@ -52,6 +52,7 @@ struct Figures {
   double elastic = 0, dissipated = 0, kinetic = 0;
   std::size_t contacts = 0, links = 0;
   std::vector<double> damage;
+  std::uint64_t migrations = 0;  // particles that changed rank
 };
 
 Figures figures_after_a_step(Simulation& sim) {
@@ -66,6 +67,7 @@ Figures figures_after_a_step(Simulation& sim) {
   f.links = sim.link_count();
   f.damage = sim.particle_damage();
   f.state = sim.snapshot();
+  f.migrations = sim.domain().migrations();
   return f;
 }
 
@@ -106,6 +108,8 @@ TEST(Domain, RanksGiveTheOneRankSimulationBitForBit) {
       got[static_cast<std::size_t>(comm->rank())] = std::move(f);
     });
     for (int r = 0; r < size; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, size);
+    // The prism shortens along the slabs' axis: particles cross the cuts and change rank.
+    EXPECT_GT(got[0].migrations, 0u) << size << " ranks";
   }
 }
 

@@ -22,7 +22,7 @@ inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x =
   high.velocity = {-3.0, 0, 0};
   low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
   Domain domain;
-  if (ranks) domain = Domain(ranks, slab_owners(a.spheres.centre, ranks->size(), 1));
+  if (ranks) domain = Domain::slabs(ranks, a.spheres.centre, 1);
   return Simulation(particles_of(a, 3900, true), intact_links(a, m), m, options, {low, high}, std::move(domain));
 }
 
