@@ -125,7 +125,10 @@ void run_sweep(const SweepOptions& o, const Ranks& ranks) {
       records.insert(records.end(), rows.begin(), rows.end());
     } catch (const Interrupted&) {
       throw;  // the run wrote its checkpoint: the sweep stops there, --resume goes on
-    } catch (const std::exception& e) {  // RunError, or an InputError only the specimen shows (an unreachable Z)
+    } catch (const std::exception& e) {
+      // On several ranks a failure may be one rank's alone (a file the first could not write): the
+      // ranks cannot agree to go on, so the program stops (main stops every rank).
+      if (ranks->size() > 1) throw;  // RunError, or an InputError only the specimen shows (an unreachable Z)
       failed = true;
       bad_input = bad_input || dynamic_cast<const InputError*>(&e) != nullptr;
       if (writes) fmt::print(stderr, "sweep: run {}/{} failed: {}\n", i + 1, grid.size(), e.what());

@@ -33,7 +33,9 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
     nanoflann::SearchParams params(0, 0.0f, false);
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
-      const double reach = scale * (radii[i] + r_max) + pad;
+      // A little more than the reach: the tree's pruning rounds, and the exact test below decides,
+      // so that the pairs found do not depend on the tree (a part of the set and the whole alike).
+      const double reach = (scale * (radii[i] + r_max) + pad) * (1 + 1e-9);
       const double query[3] = {centres[i].x, centres[i].y, centres[i].z};
       found.clear();
       tree.radiusSearch(query, reach * reach, found, params);

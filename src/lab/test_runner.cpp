@@ -58,7 +58,14 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
   const std::uint64_t fingerprint = o.fingerprint;
   const bool writes = !o.ranks || o.ranks->rank() == 0;  // and prints
   ensure_directory(dir);
-  if (o.resume && std::filesystem::exists(result_path)) {
+  // What the first rank sees in the folder decides for all (the ranks must take the same path).
+  const auto seen = [&](const std::string& path) {
+    double here[] = {writes && std::filesystem::exists(path) ? 1.0 : 0.0};
+    if (o.ranks) o.ranks->max(here);
+    return here[0] != 0;
+  };
+  const bool has_result = o.resume && seen(result_path), has_checkpoint = o.resume && seen(checkpoint_path);
+  if (has_result) {
     if (auto done = finished_result(result_path, fingerprint)) {
       if (writes) fmt::print(stderr, "{}: finished in an earlier run, kept ({})\n", name, result_path);
       return {*done, false};
@@ -67,10 +74,10 @@ TestRunOutcome run_test(const TestRunOptions& o, const LabCase& c, const Assembl
 
   UniaxialTest test(a, c, kind, o.ranks);
   double wall_before = 0;
-  if (writes && o.resume && !std::filesystem::exists(checkpoint_path))
+  if (writes && o.resume && !has_checkpoint)
     fmt::print(stderr, "{}: --resume: nothing to resume (no {}): the test starts from the beginning\n", name,
                checkpoint_path);
-  if (o.resume && std::filesystem::exists(checkpoint_path)) {
+  if (has_checkpoint) {
     const CheckpointContents saved = read_checkpoint(checkpoint_path, test.simulation(), fingerprint);
     const auto state = nlohmann::json::parse(saved.lab_state);
     test.restore_lab_state(state.at("test"));

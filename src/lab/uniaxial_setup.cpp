@@ -59,9 +59,12 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
   // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
   for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
   const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
+  Domain domain;
+  if (ranks && ranks->size() > 1) domain = Domain::slabs(ranks, a.spheres.centre);
   InteractionList links(model->layout());
   for (std::size_t k = 0; k < a.links.size(); ++k) {
     const std::uint32_t i = a.links[k][0], j = a.links[k][1];
+    if (!domain.owns(i) && !domain.owns(j)) continue;  // another rank's: never held here (memory)
     model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
   }
 
@@ -75,8 +78,6 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     g->prescribe[1] = g->prescribe[2] = fixed;
     g->fix_rotation = fixed;
   }
-  Domain domain;
-  if (ranks && ranks->size() > 1) domain = Domain::slabs(ranks, a.spheres.centre);
   return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high},
                     std::move(domain));
 }

@@ -60,8 +60,10 @@ void MpiCommunicator::sum(std::span<std::int64_t> values) const {
 
 namespace {
 
-// The buffer of max_and_sum: the two counts, the maxima, the sums (8 bytes each).
-void max_then_sum(void* in, void* inout, int* bytes, MPI_Datatype*) {
+// The buffer of max_and_sum, one element of its own type (so that no reduction algorithm splits
+// it): the two counts, the maxima, the sums (8 bytes each).
+void max_then_sum(void* in, void* inout, int* elements, MPI_Datatype*) {
+  if (*elements != 1) return;  // never: the buffer is one element
   std::int64_t counts[2];
   std::memcpy(counts, in, sizeof counts);
   const char* x = static_cast<const char*>(in) + sizeof counts;
@@ -80,7 +82,6 @@ void max_then_sum(void* in, void* inout, int* bytes, MPI_Datatype*) {
     b += a;
     std::memcpy(y, &b, 8);
   }
-  (void)bytes;
 }
 
 }  // namespace
@@ -97,7 +98,11 @@ void MpiCommunicator::max_and_sum(std::span<double> maxima, std::span<std::int64
   std::memcpy(buffer.data(), counts, sizeof counts);
   std::memcpy(buffer.data() + sizeof counts, maxima.data(), 8 * maxima.size());
   std::memcpy(buffer.data() + sizeof counts + 8 * maxima.size(), sums.data(), 8 * sums.size());
-  MPI_Allreduce(MPI_IN_PLACE, buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, op, MPI_COMM_WORLD);
+  MPI_Datatype whole;
+  MPI_Type_contiguous(static_cast<int>(buffer.size()), MPI_BYTE, &whole);
+  MPI_Type_commit(&whole);
+  MPI_Allreduce(MPI_IN_PLACE, buffer.data(), 1, whole, op, MPI_COMM_WORLD);
+  MPI_Type_free(&whole);
   std::memcpy(maxima.data(), buffer.data() + sizeof counts, 8 * maxima.size());
   std::memcpy(sums.data(), buffer.data() + sizeof counts + 8 * maxima.size(), 8 * sums.size());
 }

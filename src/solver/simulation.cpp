@@ -99,7 +99,10 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
     if (domain_.owner().size() != particles_.size())
       throw std::logic_error("a domain needs the owner of every particle");
     if (!sorted_by_pair(links_)) throw std::logic_error("links shared by ranks must be sorted by (a, b)");
-    links_ = domain_.local_part(links_);
+    bool all_local = true;  // a caller may have left the other ranks' links out already
+    for (std::size_t k = 0; k < links_.size() && all_local; ++k)
+      all_local = domain_.owns(links_.a[k]) || domain_.owns(links_.b[k]);
+    if (!all_local) links_ = domain_.local_part(links_);
   }
   adopt_lists();
   if (options_.detect_contacts) rebuild_candidates();
@@ -198,7 +201,7 @@ std::vector<SpherePair> Simulation::candidate_pairs() const {
   const Particles& p = particles_;
   if (!domain_.distributed()) return sphere_pairs_within(p.position, p.radius, 1.0, options_.verlet_skin);
   const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
-  const double margin = 2 * r_max + options_.verlet_skin;
+  const double margin = (2 * r_max + options_.verlet_skin) * (1 + 1e-9);  // rounding never loses a pair
   Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity()};
   Vec3 hi = -1.0 * lo;

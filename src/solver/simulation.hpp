@@ -62,7 +62,8 @@ class Simulation {
   // links: the initial links of material.model's model (those of a bonded model whose state is 0
   // start as the model's new links); groups: velocity groups referred to by Particles::group (1-based).
   // domain: the ranks that share the simulation and the owner of each particle (solver/domain.hpp);
-  // every rank constructs it with the same arguments. Links must then be sorted by (a, b).
+  // every rank constructs it with the same arguments (or leaves out the links that touch no particle
+  // it owns). Links must then be sorted by (a, b).
   Simulation(Particles particles, InteractionList links, const Material& material, SolverOptions options,
              std::vector<VelocityGroup> groups = {}, Domain domain = {});
 

@@ -24,6 +24,10 @@ case "$what" in
     mpirun -n 1 "$cdem" run "${args[@]}" -o "$tmp/k1" --threads 2 > /dev/null && check "$tmp/k1"
     mpirun -n 2 "$cdem" run "${args[@]}" -o "$tmp/k2" --threads 1 > /dev/null && check "$tmp/k2"
     mpirun -n 3 "$cdem" run "${args[@]}" -o "$tmp/k3" --threads 2 > /dev/null && check "$tmp/k3"
+    # A command that runs on one rank says so, and every rank stops with exit 2.
+    status=0
+    mpirun -n 2 "$cdem" calibrate "$src/examples/calibrate_c50.yaml" -o "$tmp/cal" > "$tmp/cal.log" 2>&1 || status=$?
+    [ "$status" = 2 ] && grep -q "runs on one MPI rank" "$tmp/cal.log" || { echo "calibrate on 2 ranks: exit $status"; cat "$tmp/cal.log"; exit 1; }
     ;;
   resume)
     # 2 ranks stop within the compression, 3 resume it; tension starts and stops on 2, 1 finishes.
