@@ -166,7 +166,7 @@ if(CDEM_TESTS)
     foreach(what ranks resume)
       add_test(NAME Mpi.SameBitsOnAnyRankCount_${what}
                COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/mpi_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${what})
-      set_tests_properties(Mpi.SameBitsOnAnyRankCount_${what} PROPERTIES TIMEOUT 600 PROCESSORS 2)
+      set_tests_properties(Mpi.SameBitsOnAnyRankCount_${what} PROPERTIES TIMEOUT 600)
     endforeach()
   endif()
 

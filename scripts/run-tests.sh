@@ -2,7 +2,7 @@
 # Builds and runs the test suite.
 #   scripts/run-tests.sh              Release build in build/, warnings as errors, then ctest
 #   scripts/run-tests.sh --sanitize   the same in build-asan/ with AddressSanitizer + UBSan
-#                                     (RelWithDebInfo, micro-benchmarks and physics suite not built)
+#                                     (-O1 -g1, no MPI; micro-benchmarks and physics suite not built)
 # Extra arguments after -- go to ctest (e.g. -- -R Cli). Needs the packages of scripts/install-deps.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -26,8 +26,10 @@ if [ "$sanitize" = 1 ]; then
   # pass covers it, and this one does not even build it.
   # Without MPI (Open MPI's own allocations would read as leaks): that is the build without MPI
   # checked, and the ranks of tests/solver/test_domain.cpp are threads, under the sanitizers too.
-  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDEM_SANITIZE=ON -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON
-          -DCDEM_MPI=OFF)
+  # -O1 -g1 (line tables: the reports still name file and line) compiles 2.3x faster than -O2 -g
+  # (38 -> 16 s for tests/app/test_run.cpp), and the build is most of this pass.
+  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DCDEM_SANITIZE=ON
+          -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON -DCDEM_MPI=OFF)
   # Three end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
   # threads, a calibration that cannot reach its target, an elastic test at two rates): minutes of
   # this pass for code the other tests here already run under the sanitizers. The Release pass runs them.

@@ -71,8 +71,8 @@ Figures figures_after_a_step(Simulation& sim) {
   return f;
 }
 
-Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks) {
-  Simulation sim = testing::crushed_prism({}, 8, 8, std::move(ranks));
+Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks, bool scattered = false) {
+  Simulation sim = testing::crushed_prism({}, 8, 8, std::move(ranks), scattered);
   sim.run(steps);
   return figures_after_a_step(sim);
 }
@@ -111,6 +111,24 @@ TEST(Domain, RanksGiveTheOneRankSimulationBitForBit) {
     // The prism shortens along the slabs' axis: particles cross the cuts and change rank.
     EXPECT_GT(got[0].migrations, 0u) << size << " ranks";
   }
+}
+
+// Who owns what changes no bit: particles dealt to 3 ranks by index, so that most interactions
+// cross ranks and every rank holds ghosts all over the specimen.
+TEST(Domain, AnyOwnershipGivesTheSameBits) {
+  flush_subnormals_to_zero();
+  const Figures one = run_prism(2000, nullptr);
+  testing::ThreadRanks ranks(3);
+  std::mutex m;
+  std::vector<Figures> got(3);
+  ranks.run([&](std::shared_ptr<const Communicator> comm) {
+    flush_subnormals_to_zero();
+    Figures f = run_prism(2000, comm, true);
+    const std::lock_guard lock(m);
+    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
+  });
+  for (int r = 0; r < 3; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, 3);
+  EXPECT_EQ(got[0].migrations, 0u);
 }
 
 TEST(Domain, OneRankCountResumesAnother) {
