@@ -96,7 +96,8 @@ std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int r
 
 Domain::Domain() : comm_(serial_communicator()) {}
 
-Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner) : comm_(std::move(comm)) {
+Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner)
+    : comm_(std::move(comm)), distributed_(comm_->size() > 1) {
   set_owners(std::move(owner));
 }
 
@@ -212,8 +213,11 @@ InteractionList Domain::merge_local(const InteractionList& held, const Interacti
   return out;
 }
 
-InteractionList Domain::local_part(const InteractionList& list) const {
-  if (!distributed()) return list;
+InteractionList Domain::local_part(InteractionList list) const {
+  bool all_local = true;
+  for (std::size_t k = 0; k < list.size() && all_local && distributed(); ++k)
+    all_local = owns(list.a[k]) || owns(list.b[k]);
+  if (all_local) return list;
   InteractionList out(list.layout);
   for (std::size_t k = 0; k < list.size(); ++k)
     if (owns(list.a[k]) || owns(list.b[k])) copy_with_actions(list, k, out);

@@ -42,16 +42,19 @@ class Domain {
 
   const Communicator& comm() const { return *comm_; }
   std::shared_ptr<const Communicator> communicator() const { return comm_; }
-  bool distributed() const { return comm_->size() > 1; }
+  bool distributed() const { return distributed_; }
   int rank() const { return comm_->rank(); }
   bool owns(std::uint32_t i) const { return owner_.empty() || owner_[i] == rank(); }
   const std::vector<std::uint16_t>& owner() const { return owner_; }
   // The owned particles, ascending; null when this rank owns all (the loops then run 0..n-1).
   const std::vector<std::uint32_t>* owned() const { return distributed() ? &owned_ : nullptr; }
   std::size_t owned_count(std::size_t n) const { return distributed() ? owned_.size() : n; }
+  // The q-th owned particle (q < owned_count): q itself on one rank.
+  std::size_t owned_particle(std::size_t q) const { return distributed() ? owned_[q] : q; }
 
-  // The interactions of `list` that touch an owned particle, in their order (actions kept).
-  InteractionList local_part(const InteractionList& list) const;
+  // The interactions of `list` that touch an owned particle, in their order (actions kept); the
+  // list itself, uncopied, when it holds no other (a caller that built only this rank's links).
+  InteractionList local_part(InteractionList list) const;
   // 1 for each interaction this rank counts (it owns its first particle).
   std::vector<std::uint8_t> counted(const InteractionList& list) const;
   // The whole list of the specimen from every rank's counted interactions, in (a, b) order (each
@@ -88,6 +91,7 @@ class Domain {
   InteractionList merge_local(const InteractionList& held, const InteractionList& arrived) const;
 
   std::shared_ptr<const Communicator> comm_;
+  bool distributed_ = false;  // comm_->size() > 1, read per particle in the step's loops
   std::vector<std::uint16_t> owner_;
   int axis_ = 0;
   std::vector<double> cuts_;  // between slab r and r + 1; empty: no migration

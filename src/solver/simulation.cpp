@@ -99,10 +99,7 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
     if (domain_.owner().size() != particles_.size())
       throw std::logic_error("a domain needs the owner of every particle");
     if (!sorted_by_pair(links_)) throw std::logic_error("links shared by ranks must be sorted by (a, b)");
-    bool all_local = true;  // a caller may have left the other ranks' links out already
-    for (std::size_t k = 0; k < links_.size() && all_local; ++k)
-      all_local = domain_.owns(links_.a[k]) || domain_.owns(links_.b[k]);
-    if (!all_local) links_ = domain_.local_part(links_);
+    links_ = domain_.local_part(std::move(links_));
   }
   adopt_lists();
   if (options_.detect_contacts) rebuild_candidates();
@@ -183,13 +180,12 @@ bool Simulation::verlet_needs_rebuild() const {
 // Whether a particle of this rank has moved half the Verlet skin since the list was built.
 bool Simulation::moved_half_skin() const {
   const double limit2 = 0.25 * options_.verlet_skin * options_.verlet_skin;
-  const std::vector<std::uint32_t>* owned = domain_.owned();
   const long n = static_cast<long>(domain_.owned_count(particles_.size()));
   int rebuild = 0;
 #pragma omp parallel for schedule(static) reduction(| : rebuild) if (n > options_.min_parallel_items) \
     num_threads(governor_.threads())
   for (long q = 0; q < n; ++q) {
-    const std::size_t i = owned ? (*owned)[q] : static_cast<std::size_t>(q);
+    const std::size_t i = domain_.owned_particle(static_cast<std::size_t>(q));
     rebuild |= norm2(particles_.position[i] - position_at_build_[i]) > limit2 ? 1 : 0;
   }
   return rebuild != 0;
@@ -258,13 +254,12 @@ void Simulation::rebuild_candidates() {
 }
 
 void Simulation::gather() {
-  const std::vector<std::uint32_t>* owned = domain_.owned();
   const long n = static_cast<long>(domain_.owned_count(particles_.size()));
   const InteractionList* lists[] = {&links_, &candidates_};
   const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
 #pragma omp parallel for schedule(static) if (n > options_.min_parallel_items) num_threads(governor_.threads())
   for (long q = 0; q < n; ++q) {
-    const std::size_t i = owned ? (*owned)[q] : static_cast<std::size_t>(q);
+    const std::size_t i = domain_.owned_particle(static_cast<std::size_t>(q));
     Vec3 f, t;
     for (int l = 0; l < 2; ++l) {
       const InteractionList& list = *lists[l];
@@ -377,9 +372,8 @@ void Simulation::measure_energy() {
   ExactSum kinetic;
   const Particles& p = particles_;
   const double half = 0.5 * dt_previous_;  // v(t) = v(t - dt/2) + dt/2 F(t)/m, the step that led to t
-  const std::vector<std::uint32_t>* owned = domain_.owned();
   for (std::size_t q = 0; q < domain_.owned_count(p.size()); ++q) {
-    const std::size_t i = owned ? (*owned)[q] : q;
+    const std::size_t i = domain_.owned_particle(q);
     Vec3 v = p.velocity[i] + (half / p.mass[i]) * p.force[i];
     Vec3 w = p.angular_velocity[i] + (half / p.inertia[i]) * p.torque[i];
     if (p.group[i] > 0) {  // prescribed components move at their imposed velocity
@@ -430,9 +424,8 @@ double Simulation::dissipated_energy() const {
 
 Vec3 Simulation::group_force(std::uint8_t group) const {
   ExactSum f[3];
-  const std::vector<std::uint32_t>* owned = domain_.owned();
   for (std::size_t q = 0; q < domain_.owned_count(particles_.size()); ++q) {
-    const std::size_t i = owned ? (*owned)[q] : q;
+    const std::size_t i = domain_.owned_particle(q);
     if (particles_.group[i] != group) continue;
     for (int d = 0; d < 3; ++d) f[d].add(particles_.force[i][d]);
   }
