@@ -69,6 +69,63 @@ std::vector<double> skin_lambda(const std::vector<SpherePair>& candidates, const
   return out;
 }
 
+// The assembly's candidate pairs within scale (Ra + Rb), in (a, b) order, each with its ratio
+// D / (Ra + Rb); and the ratios sorted (ties in pair order) with the prefix sums of the link ends
+// they add to the count (2 a pair over all DEs; its interior DEs for the interior count).
+struct Candidates {
+  std::vector<SpherePair> pairs;
+  std::vector<double> ratio;
+  std::vector<double> sorted_ratio, weight_sum;
+};
+
+constexpr double first_search_scale = 1.6;  // lambda is about 1.4 for Z = 12 (docs/model.md 1.2)
+
+Candidates candidates_within(const SpherePacking& packing, const std::vector<std::uint32_t>& source_index,
+                             const std::vector<bool>& near_surface, bool over_all, double scale) {
+  Candidates c;
+  c.pairs = sphere_pairs_within(packing.centre, packing.radius, scale, 0.0);
+  c.ratio.resize(c.pairs.size());
+  for (std::size_t k = 0; k < c.pairs.size(); ++k) {
+    const SpherePair& p = c.pairs[k];
+    c.ratio[k] = p.distance / (packing.radius[p.a] + packing.radius[p.b]);
+    if (c.ratio[k] < 1e-6)  // no normal, and Kn = E Sint / D_init would be infinite
+      throw InputError(fmt::format("spheres {} and {} of the packing have the same centre (distance {:.3g} m): "
+                                   "remove the duplicate", source_index[p.a], source_index[p.b], p.distance));
+  }
+  std::vector<std::uint32_t> order(c.pairs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return c.ratio[i] < c.ratio[j]; });
+  c.sorted_ratio.resize(order.size());
+  c.weight_sum.assign(order.size() + 1, 0.0);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const SpherePair& p = c.pairs[order[k]];
+    c.sorted_ratio[k] = c.ratio[order[k]];
+    const double w = over_all ? 2.0 : double(!near_surface[p.a]) + double(!near_surface[p.b]);
+    c.weight_sum[k + 1] = c.weight_sum[k] + w;
+  }
+  return c;
+}
+
+// Whether the pairs within `scale` decide as all those within max_lambda would. The search finds
+// every pair of ratio <= sure (the margin covers the rounding of the ratio). If the count reaches
+// the target at sure, every bisection step gives the same verdict on both lists (below sure they
+// hold the same pairs; above it both reach the target), so lambda is the same and lies below sure,
+// and so do the links. The linked skin also needs each skin DE's Z nearest candidates below sure.
+bool candidates_suffice(const Candidates& c, double scale, double counted, const std::vector<bool>& skin,
+                        const AssemblyOptions& options) {
+  const double sure = scale * (1 - 1e-9);
+  const auto below = std::upper_bound(c.sorted_ratio.begin(), c.sorted_ratio.end(), sure) - c.sorted_ratio.begin();
+  if (c.weight_sum[static_cast<std::size_t>(below)] / counted < options.coordination) return false;
+  if (!options.link_skin) return true;
+  std::vector<std::uint32_t> near(skin.size(), 0);
+  for (std::size_t k = 0; k < c.pairs.size(); ++k)
+    if (c.ratio[k] <= sure) ++near[c.pairs[k].a], ++near[c.pairs[k].b];
+  const auto z = static_cast<std::uint32_t>(std::ceil(options.coordination));
+  for (std::size_t i = 0; i < skin.size(); ++i)
+    if (skin[i] && near[i] < z) return false;
+  return true;
+}
+
 // Distance from each centre to the nearest face of the box [lo, hi].
 std::vector<double> box_surface_distance(const SpherePacking& s, const Bounds& b) {
   std::vector<double> d(s.size());
@@ -154,15 +211,6 @@ Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
     out.spheres.radius.push_back(input.radius[i]);
   }
   const SpherePacking& packing = out.spheres;
-  const auto candidates = sphere_pairs_within(packing.centre, packing.radius, max_lambda, 0.0);
-  std::vector<double> ratio(candidates.size());
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    ratio[k] = candidates[k].distance / (packing.radius[candidates[k].a] + packing.radius[candidates[k].b]);
-    if (ratio[k] < 1e-6)  // no normal, and Kn = E Sint / D_init would be infinite
-      throw InputError(fmt::format("spheres {} and {} of the packing have the same centre (distance {:.3g} m): "
-                                   "remove the duplicate", out.source_index[candidates[k].a],
-                                   out.source_index[candidates[k].b], candidates[k].distance));
-  }
 
   // Surface distances, in the new numbering.
   if (!options.surface_distance.empty() && options.surface_distance.size() != n)
@@ -180,38 +228,43 @@ Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
   out.near_surface.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.near_surface[i] = !(out.surface_distance[i] > interior_reach);
   out.interior_particles = static_cast<std::size_t>(std::count(out.near_surface.begin(), out.near_surface.end(), false));
-
-  // lambda on the chosen count: the pairs in the order of D/(Ra+Rb), each adding its counted ends.
-  std::vector<std::size_t> order(candidates.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return ratio[i] < ratio[j]; });
   const bool over_all = options.coordination_over == CoordinationCount::all;
-  std::vector<double> sorted_ratio(order.size()), weight_sum(order.size() + 1, 0.0);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const SpherePair& p = candidates[order[k]];
-    sorted_ratio[k] = ratio[order[k]];
-    const double w = over_all ? 2.0 : double(!out.near_surface[p.a]) + double(!out.near_surface[p.b]);
-    weight_sum[k + 1] = weight_sum[k] + w;
-  }
   const double counted = over_all ? static_cast<double>(n) : static_cast<double>(out.interior_particles);
-  if (counted == 0)
-    throw InputError(fmt::format("specimen.coordination_over = interior: no DE of the packing lies deeper than {:.3g} m "
-                                 "({:g} rmax) from the surface; use coordination_over: all for so thin a specimen",
-                                 interior_reach, options.interior_depth));
-  if (weight_sum.back() / counted < options.coordination)
+
+  // The pairs within a search scale that widens until it holds every pair the links can need: all
+  // pairs within 3 (Ra + Rb) are ~10 times more than those within lambda, and they set the memory
+  // peak of a large specimen. The answer is that of the widest search (see candidates_suffice).
+  Candidates found;
+  for (double scale = first_search_scale;; scale = std::min(max_lambda, scale * 1.25)) {
+    found = {};  // before the wider search, not after it
+    found = candidates_within(packing, out.source_index, out.near_surface, over_all, scale);
+    if (counted == 0)
+      throw InputError(fmt::format("specimen.coordination_over = interior: no DE of the packing lies deeper than {:.3g} m "
+                                   "({:g} rmax) from the surface; use coordination_over: all for so thin a specimen",
+                                   interior_reach, options.interior_depth));
+    if (scale >= max_lambda || candidates_suffice(found, scale, counted, out.near_surface, options)) break;
+  }
+  if (found.weight_sum.back() / counted < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "
                                  "reaches Z = {:.2f} counted over {} DEs); lower it or use a denser packing",
-                                 options.coordination, max_lambda, weight_sum.back() / counted, enum_name(options.coordination_over)));
+                                 options.coordination, max_lambda, found.weight_sum.back() / counted, enum_name(options.coordination_over)));
   // lambda >= 1 (docs/model.md 1.2): overlapping pairs are always linked, so that no contact starts prestressed.
-  out.lambda = std::max(1.0, find_lambda(sorted_ratio, weight_sum, counted, options.coordination));
+  out.lambda = std::max(1.0, find_lambda(found.sorted_ratio, found.weight_sum, counted, options.coordination));
   out.coordination_over = options.coordination_over;
+  const std::vector<SpherePair>& candidates = found.pairs;
+  const std::vector<double>& ratio = found.ratio;
 
   const std::vector<double> own = options.link_skin
                                       ? skin_lambda(candidates, ratio, out.near_surface, out.lambda, options.coordination)
                                       : std::vector<double>(n, out.lambda);
+  auto linked = [&](std::size_t k) { return ratio[k] <= std::min(own[candidates[k].a], own[candidates[k].b]); };
+  std::size_t n_links = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) n_links += linked(k);
+  out.links.reserve(n_links);
+  out.link_distance.reserve(n_links);
   for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (!linked(k)) continue;
     const SpherePair& p = candidates[k];
-    if (ratio[k] > std::min(own[p.a], own[p.b])) continue;
     out.links.push_back({p.a, p.b});
     out.link_distance.push_back(p.distance);
   }

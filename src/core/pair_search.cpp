@@ -48,8 +48,14 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
       std::sort(out.begin(), out.end(), [](const SpherePair& p, const SpherePair& q) { return p.b < q.b; });
     }
   }
+  std::size_t total = 0;
+  for (const auto& v : per_sphere) total += v.size();
   std::vector<SpherePair> pairs;
-  for (auto& v : per_sphere) pairs.insert(pairs.end(), v.begin(), v.end());
+  pairs.reserve(total);
+  for (auto& v : per_sphere) {
+    pairs.insert(pairs.end(), v.begin(), v.end());
+    std::vector<SpherePair>().swap(v);  // the copy frees as it goes: its peak stays near one list
+  }
   return pairs;
 }
 

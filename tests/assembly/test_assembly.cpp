@@ -134,6 +134,61 @@ TEST(Assembly, LinksAreExactlyThePairsWithinLambda) {
     }
 }
 
+// The rule of docs/model.md 1.2 by brute force over every pair within 3 (Ra + Rb), against the
+// assembly's search that starts narrow and widens: lambda is the smallest ratio D / (Ra + Rb) at
+// which the counted link ends reach the target; a skin DE's own coefficient (linked skin) is the
+// ratio of its Z-th nearest pair. Targets up to Z = 40 need lambda well beyond the first search.
+TEST(Assembly, TheWideningSearchLinksAsTheWholeRangeWould) {
+  for (const bool link_skin : {false, true})
+    for (const double z : {12.0, 24.0, 40.0}) {
+      AssemblyOptions o;
+      o.coordination = z;
+      o.link_skin = link_skin;
+      const Assembly a = assemble(specimen, o);
+      const auto& s = a.spheres;
+      struct Pair {
+        std::uint32_t i, j;
+        double ratio;
+      };
+      std::vector<Pair> pairs;
+      for (std::uint32_t i = 0; i < s.size(); ++i)
+        for (std::uint32_t j = i + 1; j < s.size(); ++j) {
+          const double ratio = norm(s.centre[j] - s.centre[i]) / (s.radius[i] + s.radius[j]);
+          if (ratio <= 3.0) pairs.push_back({i, j, ratio});
+        }
+      std::vector<Pair> by_ratio = pairs;
+      std::stable_sort(by_ratio.begin(), by_ratio.end(), [](const Pair& p, const Pair& q) { return p.ratio < q.ratio; });
+      double ends = 0, lambda = 0;
+      for (const Pair& p : by_ratio) {
+        ends += double(!a.near_surface[p.i]) + double(!a.near_surface[p.j]);
+        if (ends >= z * static_cast<double>(a.interior_particles)) {
+          lambda = p.ratio;
+          break;
+        }
+      }
+      ASSERT_GT(lambda, 0.0) << "target " << z;
+      EXPECT_GE(a.lambda, lambda) << "target " << z;
+      EXPECT_LE(a.lambda, lambda * (1 + 1e-13)) << "target " << z;
+      if (z == 40.0) {
+        EXPECT_GT(a.lambda, 2.0);  // the case the first search (1.6) cannot decide
+      }
+      std::vector<double> own(s.size(), a.lambda);
+      if (link_skin) {
+        std::vector<std::vector<double>> near(s.size());
+        for (const Pair& p : pairs) near[p.i].push_back(p.ratio), near[p.j].push_back(p.ratio);
+        for (std::size_t i = 0; i < s.size(); ++i) {
+          if (!a.near_surface[i]) continue;
+          std::sort(near[i].begin(), near[i].end());
+          own[i] = std::max(a.lambda, near[i][std::min<std::size_t>(near[i].size(), std::ceil(z)) - 1]);
+        }
+      }
+      std::vector<std::array<std::uint32_t, 2>> expected;
+      for (const Pair& p : pairs)
+        if (p.ratio <= std::min(own[p.i], own[p.j])) expected.push_back({p.i, p.j});
+      EXPECT_EQ(a.links, expected) << "target " << z << (link_skin ? ", linked skin" : "");
+    }
+}
+
 TEST(Assembly, EachLinkIsStressFreeAtItsInitialDistance) {
   const Assembly a = assemble(specimen, AssemblyOptions{});
   ASSERT_EQ(a.link_distance.size(), a.links.size());
