@@ -55,16 +55,19 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
                                  "with DEs in both layers", c.file, c.specimen.platen_thickness, length, length));
   const double rho = c.material.density / a.compactness;
   Particles p;
+  p.reserve(a.spheres.size());
   for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
   // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
   for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
   const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
   Domain domain;
   if (ranks && ranks->size() > 1) domain = Domain::slabs(ranks, a.spheres.centre);
+  const auto held = [&](const std::array<std::uint32_t, 2>& l) { return domain.owns(l[0]) || domain.owns(l[1]); };
   InteractionList links(model->layout());
+  links.reserve(static_cast<std::size_t>(std::count_if(a.links.begin(), a.links.end(), held)));  // no slack
   for (std::size_t k = 0; k < a.links.size(); ++k) {
     const std::uint32_t i = a.links[k][0], j = a.links[k][1];
-    if (!domain.owns(i) && !domain.owns(j)) continue;  // another rank's: never held here (memory)
+    if (!held(a.links[k])) continue;  // another rank's: never held here (memory)
     model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
   }
 

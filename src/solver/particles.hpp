@@ -25,6 +25,7 @@ struct Particles {
   std::size_t size() const { return position.size(); }
   // Appends a sphere at rest of density rho (kg/m^3).
   void add(const Vec3& centre, double r, double rho, std::uint8_t group_id = 0);
+  void reserve(std::size_t n);  // room for n spheres: no array grows past its size while they are added
 };
 
 // A group of particles whose velocity is prescribed (docs/model.md 1.8; the platens of the lab).

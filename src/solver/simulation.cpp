@@ -230,7 +230,8 @@ void Simulation::rebuild_candidates() {
     link_adjacency_.build(particles_.size(), links_);  // linked() below reads the new links
   const auto pairs = candidate_pairs();
   InteractionList next(model_->layout());
-  next.reserve(pairs.size());
+  next.reserve(static_cast<std::size_t>(std::count_if(  // exactly: most pairs within the skin are links
+      pairs.begin(), pairs.end(), [&](const SpherePair& p) { return !linked(link_adjacency_, links_, p.a, p.b); })));
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
   for (const SpherePair& p : pairs) {
     if (linked(link_adjacency_, links_, p.a, p.b)) continue;
