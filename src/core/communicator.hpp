@@ -30,6 +30,13 @@ class Communicator {
   virtual std::vector<double> all_gather(std::span<const double> mine) const = 0;
   virtual std::vector<std::uint32_t> all_gather(std::span<const std::uint32_t> mine) const = 0;
   virtual std::vector<std::uint8_t> all_gather(std::span<const std::uint8_t> mine) const = 0;
+  // The same on the first rank only; the others get nothing (what only the first rank writes,
+  // without a copy of the whole on every rank).
+  virtual std::vector<double> gather_to_first(std::span<const double> mine) const {
+    std::vector<double> all = all_gather(mine);
+    if (rank() != 0) return {};
+    return all;
+  }
 
   // Point to point: out[k] goes to rank to[k], in[k] (whose size the receiver knows and has set)
   // comes from rank from[k]. Returns when everything has arrived.

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -21,11 +22,17 @@ concept ArchiveScalar = std::is_arithmetic_v<T>;
 
 class BinaryWriter {
  public:
+  using Sink = std::function<void(std::string_view)>;
+  BinaryWriter() = default;  // keeps every byte: bytes()
+  // Hands the bytes to `sink` in pieces as they come, so that a large archive is never whole in
+  // memory; flush() hands the rest. bytes() then holds only what is not handed yet.
+  explicit BinaryWriter(Sink sink) : sink_(std::move(sink)) {}
+
   template <ArchiveScalar T>
   void put(T value) {
     append(&value, sizeof value);
   }
-  void put_bytes(std::string_view bytes) { bytes_.append(bytes); }  // no length prefix (a magic)
+  void put_bytes(std::string_view bytes) { append(bytes.data(), bytes.size()); }  // no length prefix (a magic)
   void put_string(std::string_view s) {
     put<std::uint64_t>(s.size());
     put_bytes(s);
@@ -40,9 +47,24 @@ class BinaryWriter {
   }
 
   const std::string& bytes() const { return bytes_; }
+  void flush() {
+    if (!sink_ || bytes_.empty()) return;
+    sink_(bytes_);
+    bytes_.clear();
+  }
 
  private:
-  void append(const void* data, std::size_t n) { bytes_.append(static_cast<const char*>(data), n); }
+  static constexpr std::size_t kPiece = std::size_t{1} << 20;
+  void append(const void* data, std::size_t n) {
+    if (sink_ && n >= kPiece) {  // a large array goes straight to the sink, never copied
+      flush();
+      sink_(std::string_view(static_cast<const char*>(data), n));
+      return;
+    }
+    bytes_.append(static_cast<const char*>(data), n);
+    if (sink_ && bytes_.size() >= kPiece) flush();
+  }
+  Sink sink_;
   std::string bytes_;
 };
 

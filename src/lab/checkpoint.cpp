@@ -213,14 +213,23 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
                       std::uint64_t fingerprint) {
   const SimulationSnapshot snapshot = sim.snapshot();  // collective on several ranks: the first one writes
   if (sim.domain().rank() != 0) return;
-  BinaryWriter w;
+  // Streamed to the file with its checksum, so that the file is never whole in memory as well.
+  AtomicFileWriter file(path);
+  std::uint64_t checksum = kFingerprintBasis;
+  BinaryWriter w([&](std::string_view piece) {
+    checksum = fingerprint_of(piece, checksum);
+    file.append(piece);
+  });
   w.put_bytes(kMagic);
   w.put(kVersion);
   w.put(fingerprint);
   w.put_string(lab_state);
   Save{w}(snapshot);
-  w.put(fingerprint_of(w.bytes()));
-  write_file_atomically(path, w.bytes());
+  w.flush();
+  BinaryWriter end;
+  end.put(checksum);
+  file.append(end.bytes());
+  file.commit();
 }
 
 CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std::uint64_t fingerprint) {
@@ -262,8 +271,7 @@ CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std
 }
 
 // FNV-1a, 64-bit offset basis and prime from http://www.isthe.com/chongo/tech/comp/fnv/ (Fowler, Noll, Vo).
-std::uint64_t fingerprint_of(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
+std::uint64_t fingerprint_of(std::string_view bytes, std::uint64_t h) {
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ull;

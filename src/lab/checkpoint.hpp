@@ -30,7 +30,9 @@ struct CheckpointContents {
 // and a truncated or corrupt file; `sim` is untouched then.
 CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std::uint64_t fingerprint);
 
-// FNV-1a 64-bit hash of a byte string (to fingerprint the case text).
-std::uint64_t fingerprint_of(std::string_view bytes);
+// FNV-1a 64-bit hash of a byte string (to fingerprint the case text); `so_far`: the hash of the
+// bytes before these, to hash a stream piece by piece.
+constexpr std::uint64_t kFingerprintBasis = 14695981039346656037ull;
+std::uint64_t fingerprint_of(std::string_view bytes, std::uint64_t so_far = kFingerprintBasis);
 
 }  // namespace cdem

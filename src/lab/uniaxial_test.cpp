@@ -123,7 +123,7 @@ void UniaxialTest::take_row(const Hooks& hooks) {
   sim_.request_energy();
   sim_.set_velocity_ramp(ramp_at(sim_.time()));
   sim_.step();
-  sim_.gather_particles();  // the strain fit and the snapshots see every DE (several ranks)
+  sim_.gather_positions();  // the strain fit sees every DE (several ranks); a snapshot gathers the rest
   const CurveRow row = measure();
   curve_.push_back(row);
   advance_mark(next_row_strain_, row.strain_axial, row_every_);
@@ -139,7 +139,10 @@ void UniaxialTest::take_row(const Hooks& hooks) {
   if (hooks.row) hooks.row(*this, row);
   const bool vtk_due = row.strain_axial >= next_vtk_strain_;
   advance_mark(next_vtk_strain_, row.strain_axial, vtk_every_);
-  if ((vtk_due || finished()) && hooks.snapshot) hooks.snapshot(*this, row.strain_axial);
+  if ((vtk_due || finished()) && hooks.snapshot) {
+    sim_.gather_particles();
+    hooks.snapshot(*this, row.strain_axial);
+  }
 }
 
 bool UniaxialTest::advance(std::uint64_t max_steps, const Hooks& hooks) {

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cstring>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace cdem {
 namespace {
@@ -29,12 +31,26 @@ MPI_Datatype mpi_type<std::uint32_t>() { return MPI_UINT32_T; }
 template <>
 MPI_Datatype mpi_type<std::uint8_t>() { return MPI_UINT8_T; }
 
+// MPI counts and offsets are int: a gather of more values stops with a message, never wraps.
+int checked_count(std::size_t n) {
+  if (n > static_cast<std::size_t>(INT_MAX))
+    throw std::length_error("an MPI gather of more than 2^31 - 1 values: use more ranks or a coarser specimen");
+  return static_cast<int>(n);
+}
+
+std::vector<int> offsets_of(const std::vector<int>& counts) {
+  std::vector<int> offsets(counts.size() + 1, 0);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) offsets[r + 1] = checked_count(total += static_cast<std::size_t>(counts[r]));
+  return offsets;
+}
+
 template <class T>
 std::vector<T> gather_all(std::span<const T> mine, int size) {
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(size), offsets(size + 1, 0);
+  int count = checked_count(mine.size());
+  std::vector<int> counts(size);
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 0; r < size; ++r) offsets[r + 1] = offsets[r] + counts[r];
+  const std::vector<int> offsets = offsets_of(counts);
   std::vector<T> all(static_cast<std::size_t>(offsets[size]));
   MPI_Allgatherv(mine.data(), count, mpi_type<T>(), all.data(), counts.data(), offsets.data(), mpi_type<T>(),
                  MPI_COMM_WORLD);
@@ -118,6 +134,21 @@ std::vector<std::uint32_t> MpiCommunicator::all_gather(std::span<const std::uint
 std::vector<std::uint8_t> MpiCommunicator::all_gather(std::span<const std::uint8_t> mine) const {
   const Timed t(seconds_);
   return gather_all(mine, size_);
+}
+
+std::vector<double> MpiCommunicator::gather_to_first(std::span<const double> mine) const {
+  const Timed t(seconds_);
+  int count = checked_count(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(size_));
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<double> all;
+  std::vector<int> offsets(counts.size() + 1, 0);
+  if (rank_ == 0) {
+    offsets = offsets_of(counts);
+    all.resize(static_cast<std::size_t>(offsets.back()));
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return all;
 }
 
 void MpiCommunicator::exchange(std::span<const int> to, const std::vector<std::vector<double>>& out,

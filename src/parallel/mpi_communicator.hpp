@@ -15,6 +15,7 @@ class MpiCommunicator final : public Communicator {
   std::vector<double> all_gather(std::span<const double> mine) const override;
   std::vector<std::uint32_t> all_gather(std::span<const std::uint32_t> mine) const override;
   std::vector<std::uint8_t> all_gather(std::span<const std::uint8_t> mine) const override;
+  std::vector<double> gather_to_first(std::span<const double> mine) const override;
   void exchange(std::span<const int> to, const std::vector<std::vector<double>>& out, std::span<const int> from,
                 std::vector<std::vector<double>>& in) const override;
   double seconds() const override { return seconds_; }

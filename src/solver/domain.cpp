@@ -233,23 +233,26 @@ std::vector<std::uint8_t> Domain::counted(const InteractionList& list) const {
 
 InteractionList Domain::whole_list(const InteractionList& local) const {
   if (!distributed()) return local;
-  std::vector<double> mine;
-  const std::vector<std::uint8_t> count = counted(local);
-  for (std::size_t k = 0; k < local.size(); ++k)
-    if (count[k]) pack_record(local, k, mine);
-  const std::vector<double> all = comm_->all_gather(std::span<const double>(mine));
-  const std::size_t size = record_size(local.layout), m = all.size() / size;
-  InteractionList gathered(local.layout);
-  gathered.reserve(m);
-  for (std::size_t q = 0; q < m; ++q) unpack_record(all.data() + q * size, gathered);
+  const std::size_t size = record_size(local.layout);
+  std::vector<double> all;
+  {
+    const std::vector<std::uint8_t> count = counted(local);
+    std::vector<double> mine;
+    mine.reserve(size * static_cast<std::size_t>(std::count(count.begin(), count.end(), 1)));
+    for (std::size_t k = 0; k < local.size(); ++k)
+      if (count[k]) pack_record(local, k, mine);
+    all = comm_->gather_to_first(std::span<const double>(mine));
+  }
+  InteractionList out(local.layout);
+  if (rank() != 0) return out;
+  // The records in (a, b) order, unpacked once: a and b lead each record.
+  const std::size_t m = all.size() / size;
   std::vector<std::uint32_t> order(m);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
-    return gathered.a[i] < gathered.a[j] || (gathered.a[i] == gathered.a[j] && gathered.b[i] < gathered.b[j]);
-  });
-  InteractionList out(local.layout);
+  const auto key = [&](std::uint32_t q) { return std::pair{all[q * size], all[q * size + 1]}; };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return key(i) < key(j); });
   out.reserve(m);
-  for (std::uint32_t k : order) copy_with_actions(gathered, k, out);
+  for (std::uint32_t q : order) unpack_record(all.data() + q * size, out);
   return out;
 }
 
@@ -309,12 +312,16 @@ void Domain::exchange_ghosts(Particles& p) const {
   }
 }
 
-void Domain::gather_fields(std::span<std::vector<Vec3>* const> fields) const {
-  std::vector<double> mine;
-  mine.reserve(3 * fields.size() * owned_.size());
-  for (std::uint32_t i : owned_)
-    for (const std::vector<Vec3>* f : fields) mine.insert(mine.end(), {(*f)[i].x, (*f)[i].y, (*f)[i].z});
-  const std::vector<double> all = comm_->all_gather(std::span<const double>(mine));
+void Domain::gather_fields(std::span<std::vector<Vec3>* const> fields, bool to_all) const {
+  std::vector<double> all;
+  {
+    std::vector<double> mine;
+    mine.reserve(3 * fields.size() * owned_.size());
+    for (std::uint32_t i : owned_)
+      for (const std::vector<Vec3>* f : fields) mine.insert(mine.end(), {(*f)[i].x, (*f)[i].y, (*f)[i].z});
+    all = to_all ? comm_->all_gather(std::span<const double>(mine)) : comm_->gather_to_first(std::span<const double>(mine));
+  }
+  if (!to_all && rank() != 0) return;
   const double* x = all.data();
   for (std::uint32_t i : by_rank_)
     for (std::vector<Vec3>* f : fields) {
@@ -323,10 +330,10 @@ void Domain::gather_fields(std::span<std::vector<Vec3>* const> fields) const {
     }
 }
 
-void Domain::gather_particles(Particles& p) const {
+void Domain::gather_particles(Particles& p, bool to_all) const {
   if (!distributed()) return;
   std::vector<Vec3>* const fields[] = {&p.position, &p.velocity, &p.angular_velocity, &p.rotation, &p.force, &p.torque};
-  gather_fields(fields);
+  gather_fields(fields, to_all);
 }
 
 void Domain::gather_positions(Particles& p) const {

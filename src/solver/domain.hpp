@@ -58,7 +58,8 @@ class Domain {
   // 1 for each interaction this rank counts (it owns its first particle).
   std::vector<std::uint8_t> counted(const InteractionList& list) const;
   // The whole list of the specimen from every rank's counted interactions, in (a, b) order (each
-  // rank's list is sorted so), on every rank. Collective.
+  // rank's list is sorted so), on the first rank; the others get an empty list (the first rank
+  // writes the checkpoint: no rank holds a second copy it does not need). Collective.
   InteractionList whole_list(const InteractionList& local) const;
 
   // Every particle past a cut to the rank of its slab, with its velocities and rotation, and each
@@ -75,8 +76,9 @@ class Domain {
   std::size_t ghost_count() const { return ghost_count_; }
   std::size_t ghost_bytes_per_step() const { return 9 * sizeof(double) * (ghost_count_ + sent_count_); }
 
-  // Every particle's state current on every rank (position, velocities, rotation, force, torque).
-  void gather_particles(Particles& p) const;
+  // Every particle's state current on every rank (position, velocities, rotation, force, torque),
+  // or on the first rank only.
+  void gather_particles(Particles& p, bool to_all = true) const;
   // Only the positions. Collective.
   void gather_positions(Particles& p) const;
   // A value per particle, of which only the owned ones are right here, made right everywhere.
@@ -85,7 +87,7 @@ class Domain {
   void sum(ExactSum* sums, int count) const;  // every rank gets the total of every rank's sums
 
  private:
-  void gather_fields(std::span<std::vector<Vec3>* const> fields) const;
+  void gather_fields(std::span<std::vector<Vec3>* const> fields, bool to_all = true) const;
 
   void set_owners(std::vector<std::uint16_t> owner);
   InteractionList merge_local(const InteractionList& held, const InteractionList& arrived) const;

@@ -112,7 +112,8 @@ SimulationSnapshot Simulation::snapshot() const {
                        domain_.whole_list(candidates_), position_at_build_, groups_, ramp_, dt_, dt_critical_,
                        dt_fixed_, dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_,
                        times_};
-  domain_.gather_particles(s.particles);
+  domain_.gather_particles(s.particles, false);
+  if (domain_.rank() != 0) s.particles = {};  // the first rank holds the whole and writes it
   return s;
 }
 

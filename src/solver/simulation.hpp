@@ -71,8 +71,9 @@ class Simulation {
   // simulation that took the snapshot would have; the material and options stay this one's.
   // Throws InputError when the snapshot does not fit (another particle count, an interaction
   // naming no particle, arrays of unequal lengths). A pending energy request is dropped.
-  // On several ranks both are collective and a snapshot holds the whole specimen, in the one-rank
-  // order: any rank count can restore it.
+  // On several ranks both are collective. The snapshot holds the whole specimen, in the one-rank
+  // order, on the first rank (the others get its scalars, with no particle and no interaction):
+  // any rank count can restore it.
   SimulationSnapshot snapshot() const;
   void restore(const SimulationSnapshot& s);
 
@@ -103,6 +104,7 @@ class Simulation {
   const Domain& domain() const { return domain_; }
   // Makes every particle's state current on every rank (collective; nothing to do on one rank).
   void gather_particles() { domain_.gather_particles(particles_); }
+  void gather_positions() { domain_.gather_positions(particles_); }  // the same for the positions only
   // These particles' positions are kept current on every rank, step after step (a platen's
   // reference DE, read by the lab at each step).
   void share_positions(std::vector<std::uint32_t> ids) { shared_ = std::move(ids); }

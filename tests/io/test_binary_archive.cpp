@@ -34,6 +34,34 @@ TEST(CheckpointArchive, RoundTripsNumbersStringsAndVectors) {
   r.expect_end();
 }
 
+// A writer with a sink hands it the same bytes as a writer that keeps them, in pieces (a large
+// array as one), and keeps none of them once flushed.
+TEST(CheckpointArchive, AStreamedArchiveHasTheSameBytes) {
+  const std::vector<double> large(300000, 0.125);  // 2.4 MB: past the piece size
+  auto write = [&](BinaryWriter& w) {
+    w.put_bytes("MAGC");
+    w.put(std::uint32_t{7});
+    w.put_vector(large);
+    for (int k = 0; k < 200000; ++k) w.put(static_cast<double>(k));  // many small puts: 1.6 MB
+    w.put_string("end");
+  };
+  BinaryWriter kept;
+  write(kept);
+  std::string streamed;
+  std::size_t pieces = 0, largest = 0;
+  BinaryWriter w([&](std::string_view piece) {
+    streamed.append(piece);
+    ++pieces;
+    largest = std::max(largest, piece.size());
+  });
+  write(w);
+  w.flush();
+  EXPECT_TRUE(w.bytes().empty());
+  EXPECT_EQ(streamed, kept.bytes());
+  EXPECT_GE(pieces, 3u);
+  EXPECT_EQ(largest, large.size() * sizeof(double));
+}
+
 TEST(CheckpointArchive, WritesLittleEndianWithEightByteLengths) {
   BinaryWriter w;
   w.put(std::uint32_t{0x01020304});

@@ -235,6 +235,7 @@ TEST(Checkpoint, FingerprintIsFnv1a64) {
   EXPECT_EQ(fingerprint_of(""), 0xcbf29ce484222325ull);  // the offset basis
   EXPECT_EQ(fingerprint_of("a"), 0xaf63dc4c8601ec8cull);
   EXPECT_EQ(fingerprint_of("foobar"), 0x85944171f73967e8ull);
+  EXPECT_EQ(fingerprint_of("bar", fingerprint_of("foo")), 0x85944171f73967e8ull);  // piece by piece
 }
 
 // A file edited by hand and its checksum recomputed passes every format check: the particles must

@@ -79,7 +79,14 @@ Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks
 
 void expect_same(const Figures& one, const Figures& f, int rank, int size) {
   const std::string at = " on rank " + std::to_string(rank) + " of " + std::to_string(size);
-  EXPECT_EQ(testing::state_difference(one.state, f.state), "") << at;
+  // The first rank's snapshot is the whole specimen; the others hold its scalars only.
+  SimulationSnapshot expected = one.state;
+  if (rank != 0) {
+    expected.particles = {};
+    expected.links.clear();
+    expected.candidates.clear();
+  }
+  EXPECT_EQ(testing::state_difference(expected, f.state), "") << at;
   EXPECT_TRUE(testing::same_bits(one.low_platen_force, f.low_platen_force)) << at;
   EXPECT_TRUE(testing::same_bits(one.elastic, f.elastic)) << at;
   EXPECT_TRUE(testing::same_bits(one.dissipated, f.dissipated)) << at;
