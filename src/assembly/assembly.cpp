@@ -110,20 +110,12 @@ Candidates candidates_within(const SpherePacking& packing, const std::vector<std
 // every pair of ratio <= sure (the margin covers the rounding of the ratio). If the count reaches
 // the target at sure, every bisection step gives the same verdict on both lists (below sure they
 // hold the same pairs; above it both reach the target), so lambda is the same and lies below sure,
-// and so do the links. The linked skin also needs each skin DE's Z nearest candidates below sure.
-bool candidates_suffice(const Candidates& c, double scale, double counted, const std::vector<bool>& skin,
-                        const AssemblyOptions& options) {
+// and so do the links. (A linked skin also needs each skin DE's Z nearest candidates: it searches
+// the whole range.)
+bool candidates_suffice(const Candidates& c, double scale, double counted, double target) {
   const double sure = scale * (1 - 1e-9);
   const auto below = std::upper_bound(c.sorted_ratio.begin(), c.sorted_ratio.end(), sure) - c.sorted_ratio.begin();
-  if (c.weight_sum[static_cast<std::size_t>(below)] / counted < options.coordination) return false;
-  if (!options.link_skin) return true;
-  std::vector<std::uint32_t> near(skin.size(), 0);
-  for (std::size_t k = 0; k < c.pairs.size(); ++k)
-    if (c.ratio[k] <= sure) ++near[c.pairs[k].a], ++near[c.pairs[k].b];
-  const auto z = static_cast<std::uint32_t>(std::ceil(options.coordination));
-  for (std::size_t i = 0; i < skin.size(); ++i)
-    if (skin[i] && near[i] < z) return false;
-  return true;
+  return c.weight_sum[static_cast<std::size_t>(below)] / counted >= target;
 }
 
 // Distance from each centre to the nearest face of the box [lo, hi].
@@ -235,14 +227,17 @@ Assembly assemble(const SpherePacking& input, const AssemblyOptions& options) {
   // pairs within 3 (Ra + Rb) are ~10 times more than those within lambda, and they set the memory
   // peak of a large specimen. The answer is that of the widest search (see candidates_suffice).
   Candidates found;
-  for (double scale = first_search_scale;; scale = std::min(max_lambda, scale * 1.25)) {
+  // A linked skin's corner and edge DEs need about 2.5-3 (Ra + Rb) to find their Z nearest: it
+  // searches the whole range at once rather than three times narrower first.
+  const double first_scale = options.link_skin ? max_lambda : first_search_scale;
+  for (double scale = first_scale;; scale = std::min(max_lambda, scale * 1.25)) {
     found = {};  // before the wider search, not after it
     found = candidates_within(packing, out.source_index, out.near_surface, over_all, scale);
     if (counted == 0)
       throw InputError(fmt::format("specimen.coordination_over = interior: no DE of the packing lies deeper than {:.3g} m "
                                    "({:g} rmax) from the surface; use coordination_over: all for so thin a specimen",
                                    interior_reach, options.interior_depth));
-    if (scale >= max_lambda || candidates_suffice(found, scale, counted, out.near_surface, options)) break;
+    if (scale >= max_lambda || candidates_suffice(found, scale, counted, options.coordination)) break;
   }
   if (found.weight_sum.back() / counted < options.coordination)
     throw InputError(fmt::format("specimen.coordination = {}: cannot be reached with lambda <= {} (the packing "

@@ -54,7 +54,7 @@ std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, co
   pairs.reserve(total);
   for (auto& v : per_sphere) {
     pairs.insert(pairs.end(), v.begin(), v.end());
-    std::vector<SpherePair>().swap(v);  // the copy frees as it goes: its peak stays near one list
+    std::vector<SpherePair>().swap(v);  // (the exact reserve saves the growth by doubling)
   }
   return pairs;
 }

@@ -68,6 +68,24 @@ class BinaryWriter {
   std::string bytes_;
 };
 
+// A file mapped read-only, for a reader over a large archive: its pages stay in the page cache
+// (shared by the ranks of one machine, dropped under pressure) instead of a private copy. A
+// checkpoint is replaced by a rename, never rewritten in place, so a mapped one cannot change.
+class MappedFile {
+ public:
+  MappedFile() = default;
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  // Maps the file; returns "" or why it cannot (strerror's words: a missing file, a directory).
+  std::string open(const std::string& path);
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 class BinaryReader {
  public:
   // `path` and `what` name the archive in messages ("<path>: <what> is truncated or corrupt (...)"),

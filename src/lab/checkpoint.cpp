@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/read_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/binary_archive.hpp"
 
@@ -173,11 +172,9 @@ class Load {
   BinaryReader& r_;
 };
 
-std::string read_whole_file(const std::string& path) {
-  std::string bytes;
-  if (const std::string why = try_read_file(path, bytes); !why.empty())
+void map_checkpoint(const std::string& path, MappedFile& file) {
+  if (const std::string why = file.open(path); !why.empty())
     throw InputError(fmt::format("{}: cannot read the checkpoint ({}): rerun without --resume", path, why));
-  return bytes;
 }
 
 // A checkpoint that passed its checksum may still have been edited (and its checksum recomputed):
@@ -233,7 +230,9 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
 }
 
 CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std::uint64_t fingerprint) {
-  const std::string bytes = read_whole_file(path);
+  MappedFile file;  // every rank reads it: mapped, the ranks of a machine share its pages
+  map_checkpoint(path, file);
+  const std::string_view bytes = file.bytes();
   BinaryReader header(bytes, path, kWhat, kAdvice);
   if (header.get_bytes(kMagic.size()) != kMagic)
     throw InputError(fmt::format("{}: not a cdem checkpoint (bad magic): {}", path, kAdvice));

@@ -61,7 +61,7 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
   for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
   const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
   Domain domain;
-  if (ranks && ranks->size() > 1) domain = Domain::slabs(ranks, a.spheres.centre);
+  if (ranks && ranks->size() > 1) domain = Domain::bisected(ranks, a.spheres.centre);
   const auto held = [&](const std::array<std::uint32_t, 2>& l) { return domain.owns(l[0]) || domain.owns(l[1]); };
   InteractionList links(model->layout());
   links.reserve(static_cast<std::size_t>(std::count_if(a.links.begin(), a.links.end(), held)));  // no slack

@@ -140,7 +140,7 @@ void UniaxialTest::take_row(const Hooks& hooks) {
   const bool vtk_due = row.strain_axial >= next_vtk_strain_;
   advance_mark(next_vtk_strain_, row.strain_axial, vtk_every_);
   if ((vtk_due || finished()) && hooks.snapshot) {
-    sim_.gather_particles();
+    sim_.gather_particles(false);  // the first rank writes it
     hooks.snapshot(*this, row.strain_axial);
   }
 }

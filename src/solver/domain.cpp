@@ -61,39 +61,6 @@ void copy_with_actions(const InteractionList& from, std::size_t k, InteractionLi
 
 }  // namespace
 
-int longest_axis(const std::vector<Vec3>& positions) {
-  Vec3 lo = positions[0], hi = positions[0];
-  for (const Vec3& x : positions)
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], x[d]);
-      hi[d] = std::max(hi[d], x[d]);
-    }
-  int axis = 0;
-  for (int d = 1; d < 3; ++d)
-    if (hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
-  return axis;
-}
-
-std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank) {
-  const std::size_t n = positions.size();
-  if (ranks < 1 || ranks > std::numeric_limits<std::uint16_t>::max())
-    throw InputError(fmt::format("{} MPI ranks: expected 1 to {}", ranks, std::numeric_limits<std::uint16_t>::max()));
-  if (ranks > 1 && n < min_per_rank * static_cast<std::size_t>(ranks))
-    throw InputError(fmt::format("{} MPI ranks for {} particles: each rank needs at least {} particles of its own "
-                                 "(at most {} ranks here); run with fewer ranks (mpirun -n) or a larger specimen",
-                                 ranks, n, min_per_rank, std::max<std::size_t>(1, n / min_per_rank)));
-  std::vector<std::uint16_t> owner(n, 0);
-  if (ranks == 1 || n == 0) return owner;
-  const int axis = longest_axis(positions);
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
-    return positions[i][axis] < positions[j][axis] || (positions[i][axis] == positions[j][axis] && i < j);
-  });
-  for (std::size_t q = 0; q < n; ++q) owner[order[q]] = static_cast<std::uint16_t>(q * ranks / n);
-  return owner;
-}
-
 Domain::Domain() : comm_(serial_communicator()) {}
 
 Domain::Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner)
@@ -113,36 +80,24 @@ void Domain::set_owners(std::vector<std::uint16_t> owner) {
   for (const auto& ids : of_rank) by_rank_.insert(by_rank_.end(), ids.begin(), ids.end());
 }
 
-Domain Domain::slabs(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
-                     std::size_t min_per_rank) {
-  const int size = comm->size();
-  Domain d(comm, slab_owners(positions, size, min_per_rank));
-  if (size == 1 || positions.empty()) return d;
-  d.axis_ = longest_axis(positions);
-  std::vector<double> lo(static_cast<std::size_t>(size), std::numeric_limits<double>::infinity());
-  std::vector<double> hi(static_cast<std::size_t>(size), -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    lo[d.owner_[i]] = std::min(lo[d.owner_[i]], positions[i][d.axis_]);
-    hi[d.owner_[i]] = std::max(hi[d.owner_[i]], positions[i][d.axis_]);
-  }
-  for (int r = 0; r + 1 < size; ++r) d.cuts_.push_back(0.5 * (hi[static_cast<std::size_t>(r)] + lo[static_cast<std::size_t>(r) + 1]));
+Domain Domain::bisected(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
+                        std::size_t min_per_rank) {
+  Bisection parts(positions, comm->size(), min_per_rank);
+  Domain d(std::move(comm), parts.release_owner());
+  d.parts_ = std::move(parts);
   return d;
 }
 
 std::size_t Domain::migrate(Particles& p, InteractionList& links, InteractionList& candidates) {
-  if (!distributed() || cuts_.empty()) return 0;
+  if (!distributed() || parts_.empty()) return 0;
   // Where each particle belongs now: the same verdict on every rank (the positions are gathered).
-  // A particle on a cut stays; one strictly past a cut of its slab goes to the slab it lies in.
+  // A particle on a cut stays; one strictly past a cut goes to the part it lies in.
   std::vector<std::uint16_t> next = owner_;
   std::vector<std::uint32_t> movers;
-  const int last = comm_->size() - 1;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
-    const double x = p.position[i][axis_];
-    const int r = owner_[i];
-    const bool below = r > 0 && x < cuts_[static_cast<std::size_t>(r) - 1];
-    const bool above = r < last && x > cuts_[static_cast<std::size_t>(r)];
-    if (!below && !above) continue;
-    next[i] = static_cast<std::uint16_t>(std::lower_bound(cuts_.begin(), cuts_.end(), x) - cuts_.begin());
+    const int r = parts_.rank_at(p.position[i], owner_[i]);
+    if (r == owner_[i]) continue;
+    next[i] = static_cast<std::uint16_t>(r);
     movers.push_back(i);
   }
   if (movers.empty()) return 0;
@@ -166,7 +121,7 @@ std::size_t Domain::migrate(Particles& p, InteractionList& links, InteractionLis
   const std::vector<double> all_state = comm_->all_gather(std::span<const double>(state));
   const std::vector<double> all_records = comm_->all_gather(std::span<const double>(records));
   const double* x = all_state.data();
-  for (int r = 0; r <= last; ++r)
+  for (int r = 0; r < comm_->size(); ++r)
     for (std::uint32_t i : movers)
       if (owner_[i] == r)
         for (Vec3* v : {&p.velocity[i], &p.angular_velocity[i], &p.rotation[i]}) {
@@ -312,34 +267,43 @@ void Domain::exchange_ghosts(Particles& p) const {
   }
 }
 
-void Domain::gather_fields(std::span<std::vector<Vec3>* const> fields, bool to_all) const {
+namespace {
+using Field = std::vector<Vec3> Particles::*;
+constexpr Field kState[] = {&Particles::position, &Particles::velocity, &Particles::angular_velocity,
+                            &Particles::rotation, &Particles::force, &Particles::torque};
+}  // namespace
+
+void Domain::gather_fields(const Particles& from, Particles* into, std::span<const Field> fields, bool to_all) const {
   std::vector<double> all;
   {
     std::vector<double> mine;
     mine.reserve(3 * fields.size() * owned_.size());
     for (std::uint32_t i : owned_)
-      for (const std::vector<Vec3>* f : fields) mine.insert(mine.end(), {(*f)[i].x, (*f)[i].y, (*f)[i].z});
+      for (const Field f : fields) mine.insert(mine.end(), {(from.*f)[i].x, (from.*f)[i].y, (from.*f)[i].z});
     all = to_all ? comm_->all_gather(std::span<const double>(mine)) : comm_->gather_to_first(std::span<const double>(mine));
   }
-  if (!to_all && rank() != 0) return;
+  if (into == nullptr) return;
   const double* x = all.data();
   for (std::uint32_t i : by_rank_)
-    for (std::vector<Vec3>* f : fields) {
-      (*f)[i] = {x[0], x[1], x[2]};
+    for (const Field f : fields) {
+      (into->*f)[i] = {x[0], x[1], x[2]};
       x += 3;
     }
 }
 
 void Domain::gather_particles(Particles& p, bool to_all) const {
   if (!distributed()) return;
-  std::vector<Vec3>* const fields[] = {&p.position, &p.velocity, &p.angular_velocity, &p.rotation, &p.force, &p.torque};
-  gather_fields(fields, to_all);
+  gather_fields(p, to_all || rank() == 0 ? &p : nullptr, kState, to_all);
+}
+
+void Domain::gather_particles_to_first(const Particles& mine, Particles* whole) const {
+  if (!distributed()) return;
+  gather_fields(mine, rank() == 0 ? whole : nullptr, kState, false);
 }
 
 void Domain::gather_positions(Particles& p) const {
   if (!distributed()) return;
-  std::vector<Vec3>* const fields[] = {&p.position};
-  gather_fields(fields);
+  gather_fields(p, &p, std::span<const Field>(kState, 1), true);
 }
 
 std::vector<double> Domain::gather_values(const std::vector<double>& values) const {

@@ -1,6 +1,6 @@
 // A simulation shared by several ranks (docs/design.md "MPI"). Each rank owns the particles of one
-// slab of the specimen; it evaluates every interaction that touches a particle it owns, so that a
-// link across two slabs is evaluated on both ranks, each keeping the same copy of its history, and
+// part of the specimen (a box of a recursive bisection); it evaluates every interaction that touches
+// a particle it owns, so that a link across two parts is evaluated on both ranks, each keeping the same copy of its history, and
 // the forces on an owned particle are summed over its interactions in the order of the one-rank
 // list: the same bits on any rank count. The rank that owns an interaction's first particle (the
 // lower index) counts it: its events, its energy, its record in a checkpoint.
@@ -17,16 +17,12 @@
 #include "core/communicator.hpp"
 #include "core/exact_sum.hpp"
 #include "core/vec3.hpp"
+#include "solver/bisection.hpp"
 #include "solver/interaction_list.hpp"
 #include "solver/particles.hpp"
 
 namespace cdem {
 
-// The slab of each particle: `ranks` slabs across the longest axis of the particles' bounding box,
-// each with n / ranks particles (ties by index). Throws InputError when a slab would hold fewer
-// than `min_per_rank` particles.
-std::vector<std::uint16_t> slab_owners(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank = 64);
-int longest_axis(const std::vector<Vec3>& positions);  // 0, 1 or 2 (x first on a tie); positions not empty
 
 class Domain {
  public:
@@ -35,10 +31,11 @@ class Domain {
   // owner: the rank of each particle (one entry per particle); comm->size() ranks. Particles keep
   // their rank (no migration).
   Domain(std::shared_ptr<const Communicator> comm, std::vector<std::uint16_t> owner);
-  // The slabs of slab_owners, whose particles migrate: a particle that crosses the plane halfway
-  // between two slabs (along the slabs' axis) goes to the rank beyond it, with its interactions.
-  static Domain slabs(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
-                      std::size_t min_per_rank = 64);
+  // The parts of a recursive coordinate bisection (solver/bisection.hpp), whose particles migrate:
+  // a particle that crosses a cut (a plane halfway between the two sides it split) goes to the
+  // rank beyond it, with its interactions.
+  static Domain bisected(std::shared_ptr<const Communicator> comm, const std::vector<Vec3>& positions,
+                         std::size_t min_per_rank = 64);
 
   const Communicator& comm() const { return *comm_; }
   std::shared_ptr<const Communicator> communicator() const { return comm_; }
@@ -62,7 +59,7 @@ class Domain {
   // writes the checkpoint: no rank holds a second copy it does not need). Collective.
   InteractionList whole_list(const InteractionList& local) const;
 
-  // Every particle past a cut to the rank of its slab, with its velocities and rotation, and each
+  // Every particle past a cut to the rank of its part, with its velocities and rotation, and each
   // rank's lists completed with the interactions of its new particles (the positions must be
   // current everywhere). Returns how many particles changed rank. Collective.
   std::size_t migrate(Particles& p, InteractionList& links, InteractionList& candidates);
@@ -79,6 +76,9 @@ class Domain {
   // Every particle's state current on every rank (position, velocities, rotation, force, torque),
   // or on the first rank only.
   void gather_particles(Particles& p, bool to_all = true) const;
+  // The same from this rank's `mine` into `whole` on the first rank (a copy of its own arrays
+  // there; null elsewhere, where nothing is copied). Collective.
+  void gather_particles_to_first(const Particles& mine, Particles* whole) const;
   // Only the positions. Collective.
   void gather_positions(Particles& p) const;
   // A value per particle, of which only the owned ones are right here, made right everywhere.
@@ -87,7 +87,9 @@ class Domain {
   void sum(ExactSum* sums, int count) const;  // every rank gets the total of every rank's sums
 
  private:
-  void gather_fields(std::span<std::vector<Vec3>* const> fields, bool to_all = true) const;
+  // The fields of `from`'s owned particles, every rank's, into `into` (null: only sent).
+  void gather_fields(const Particles& from, Particles* into, std::span<std::vector<Vec3> Particles::* const> fields,
+                     bool to_all) const;
 
   void set_owners(std::vector<std::uint16_t> owner);
   InteractionList merge_local(const InteractionList& held, const InteractionList& arrived) const;
@@ -95,8 +97,7 @@ class Domain {
   std::shared_ptr<const Communicator> comm_;
   bool distributed_ = false;  // comm_->size() > 1, read per particle in the step's loops
   std::vector<std::uint16_t> owner_;
-  int axis_ = 0;
-  std::vector<double> cuts_;  // between slab r and r + 1; empty: no migration
+  Bisection parts_;  // no cut: no migration
   std::uint64_t migrations_ = 0;
   std::vector<std::uint32_t> owned_;
   std::vector<std::uint32_t> by_rank_;  // every rank's owned particles, rank after rank: the gather order

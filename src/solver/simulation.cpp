@@ -108,12 +108,12 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
 }
 
 SimulationSnapshot Simulation::snapshot() const {
-  SimulationSnapshot s{std::string(model_->name()), particles_, domain_.whole_list(links_),
+  const bool whole_here = domain_.rank() == 0;  // several ranks: the first holds the whole and writes it
+  SimulationSnapshot s{std::string(model_->name()), whole_here ? particles_ : Particles{}, domain_.whole_list(links_),
                        domain_.whole_list(candidates_), position_at_build_, groups_, ramp_, dt_, dt_critical_,
                        dt_fixed_, dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_,
                        times_};
-  domain_.gather_particles(s.particles, false);
-  if (domain_.rank() != 0) s.particles = {};  // the first rank holds the whole and writes it
+  domain_.gather_particles_to_first(particles_, whole_here ? &s.particles : nullptr);
   return s;
 }
 
@@ -193,7 +193,7 @@ bool Simulation::moved_half_skin() const {
 }
 
 // The pairs within reach of the owned particles, in (a, b) order: on several ranks, the search
-// runs over the particles near this rank's slab, with the whole specimen's largest radius.
+// runs over the particles near this rank's part, with the whole specimen's largest radius.
 std::vector<SpherePair> Simulation::candidate_pairs() const {
   const Particles& p = particles_;
   if (!domain_.distributed()) return sphere_pairs_within(p.position, p.radius, 1.0, options_.verlet_skin);
@@ -226,7 +226,7 @@ std::vector<SpherePair> Simulation::candidate_pairs() const {
 }
 
 void Simulation::rebuild_candidates() {
-  domain_.gather_positions(particles_);  // the search looks at every particle near the slab
+  domain_.gather_positions(particles_);  // the search looks at every particle near the part
   if (domain_.migrate(particles_, links_, candidates_) > 0)
     link_adjacency_.build(particles_.size(), links_);  // linked() below reads the new links
   const auto pairs = candidate_pairs();

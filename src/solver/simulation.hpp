@@ -103,7 +103,7 @@ class Simulation {
   const InteractionList& candidates() const { return candidates_; }  // contact candidates (the Verlet list)
   const Domain& domain() const { return domain_; }
   // Makes every particle's state current on every rank (collective; nothing to do on one rank).
-  void gather_particles() { domain_.gather_particles(particles_); }
+  void gather_particles(bool to_all = true) { domain_.gather_particles(particles_, to_all); }  // or to the first rank
   void gather_positions() { domain_.gather_positions(particles_); }  // the same for the positions only
   // These particles' positions are kept current on every rank, step after step (a platen's
   // reference DE, read by the lab at each step).

@@ -16,7 +16,7 @@ set(CDEM_FUZZ_SOURCES
   src/io/packing_csv.cpp src/io/binary_archive.cpp src/io/atomic_file.cpp src/lab/checkpoint.cpp
   src/solver/simulation.cpp src/solver/integrator.cpp src/solver/interaction_list.cpp src/solver/interaction_model.cpp src/laws/cohesive_mtl_lanes.cpp
   src/solver/particles.cpp src/solver/thread_governor.cpp src/solver/time_step.cpp src/laws/interaction.cpp src/laws/stiffness.cpp
-  src/solver/domain.cpp src/core/exact_sum.cpp
+  src/solver/domain.cpp src/solver/bisection.cpp src/core/exact_sum.cpp
   src/core/floating_point.cpp src/core/pair_search.cpp src/core/read_file.cpp)
 list(TRANSFORM CDEM_FUZZ_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 

@@ -18,31 +18,91 @@
 namespace cdem {
 namespace {
 
-TEST(SlabOwners, BalancesTheCountAlongTheLongestAxis) {
-  std::vector<Vec3> x;
-  for (int i = 0; i < 1000; ++i) x.push_back({0.01 * (i % 7), 0.003 * i, 0.02 * (i % 3)});  // y is the longest
-  const auto owner = slab_owners(x, 3, 1);
-  std::vector<int> count(3, 0);
-  std::vector<double> lo(3, 1e9), hi(3, -1e9);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    ++count[owner[i]];
-    lo[owner[i]] = std::min(lo[owner[i]], x[i].y);
-    hi[owner[i]] = std::max(hi[owner[i]], x[i].y);
-  }
-  EXPECT_LE(*std::max_element(count.begin(), count.end()) - *std::min_element(count.begin(), count.end()), 1);
-  EXPECT_LT(hi[0], lo[1]);
-  EXPECT_LT(hi[1], lo[2]);
+// The box of each rank's particles: lo, hi per axis.
+struct Box {
+  Vec3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
+};
+std::vector<Box> boxes_of(const std::vector<Vec3>& x, const std::vector<std::uint16_t>& owner, int ranks) {
+  std::vector<Box> b(static_cast<std::size_t>(ranks));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      b[owner[i]].lo[d] = std::min(b[owner[i]].lo[d], x[i][d]);
+      b[owner[i]].hi[d] = std::max(b[owner[i]].hi[d], x[i][d]);
+    }
+  return b;
 }
 
-TEST(SlabOwners, RefusesMoreRanksThanTheParticlesAllow) {
+std::vector<Vec3> grid(int nx, int ny, int nz, double h) {
+  std::vector<Vec3> x;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) x.push_back({h * i + 1e-4 * ((7 * j + k) % 5), h * j, h * k});
+  return x;
+}
+
+// Any rank count: the parts hold n / K particles within one, and any two parts lie on either side
+// of a plane (their boxes touch at most: particles at the same coordinate as the cut are split by
+// index).
+TEST(Bisection, BalancesTheCountInDisjointBoxes) {
+  const std::vector<Vec3> x = grid(20, 12, 5, 0.01);
+  for (int ranks : {2, 3, 4, 5, 7, 8}) {
+    const Bisection parts(x, ranks, 1);
+    std::vector<int> count(static_cast<std::size_t>(ranks), 0);
+    for (std::uint16_t r : parts.owner()) ++count[r];
+    EXPECT_LE(*std::max_element(count.begin(), count.end()) - *std::min_element(count.begin(), count.end()), 1) << ranks;
+    const std::vector<Box> b = boxes_of(x, parts.owner(), ranks);
+    for (int r = 0; r < ranks; ++r)
+      for (int s = r + 1; s < ranks; ++s) {
+        bool apart = false;
+        for (int d = 0; d < 3; ++d) apart |= b[r].hi[d] <= b[s].lo[d] || b[s].hi[d] <= b[r].lo[d];
+        EXPECT_TRUE(apart) << ranks << " ranks: parts " << r << " and " << s << " overlap";
+      }
+  }
+}
+
+// The cuts go across the longest side of what they split: a long bar is cut in slabs; a square
+// plate in four is cut across x, then each half across y (its longest side then).
+TEST(Bisection, CutsAcrossTheLongestSide) {
+  const std::vector<Vec3> bar = grid(60, 4, 4, 0.01);
+  const Bisection slabs(bar, 3, 1);
+  const std::vector<Box> s = boxes_of(bar, slabs.owner(), 3);
+  EXPECT_LT(s[0].hi.x, s[1].lo.x);
+  EXPECT_LT(s[1].hi.x, s[2].lo.x);
+  const std::vector<Vec3> plate = grid(16, 16, 2, 0.01);
+  const Bisection quarters(plate, 4, 1);
+  const std::vector<Box> q = boxes_of(plate, quarters.owner(), 4);
+  EXPECT_LT(q[1].hi.x, q[2].lo.x);  // the first cut: ranks 0-1 below x, 2-3 above
+  EXPECT_LT(q[0].hi.y, q[1].lo.y);  // then y in each half
+  EXPECT_LT(q[2].hi.y, q[3].lo.y);
+}
+
+// rank_at finds each particle's own part where the bisection put it, from any current rank but
+// on a plane; a particle carried into another part is found there.
+TEST(Bisection, RankAtFindsThePartThatHoldsAPoint) {
+  const std::vector<Vec3> x = grid(16, 16, 2, 0.01);
+  const Bisection parts(x, 4, 1);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(parts.rank_at(x[i], parts.owner()[i]), parts.owner()[i]) << i;
+    EXPECT_EQ(parts.rank_at(x[i], (parts.owner()[i] + 1) % 4), parts.owner()[i]) << i;
+  }
+  const std::vector<Box> b = boxes_of(x, parts.owner(), 4);
+  for (int r = 0; r < 4; ++r) {
+    const Vec3 centre = 0.5 * (b[r].lo + b[r].hi);
+    for (int from = 0; from < 4; ++from) EXPECT_EQ(parts.rank_at(centre, from), r) << r << " from " << from;
+  }
+  EXPECT_EQ(Bisection().rank_at({1, 2, 3}, 0), 0);  // one rank
+}
+
+TEST(Bisection, RefusesMoreRanksThanTheParticlesAllow) {
   const std::vector<Vec3> x(100, Vec3{});
-  EXPECT_NO_THROW(slab_owners(x, 1));
+  EXPECT_NO_THROW(Bisection(x, 1));
   try {
-    slab_owners(x, 2, 64);
+    Bisection(x, 2, 64);
     FAIL() << "2 ranks of 64 particles from 100";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("at most 1 ranks"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(Bisection(x, 101, 0), InputError);  // at least one particle a rank, whatever is asked
 }
 
 // What the specimen's figures read after n steps, on any rank.
@@ -71,8 +131,9 @@ Figures figures_after_a_step(Simulation& sim) {
   return f;
 }
 
-Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks, bool scattered = false) {
-  Simulation sim = testing::crushed_prism({}, 8, 8, std::move(ranks), scattered);
+Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks, bool scattered = false,
+                  int cells_x = 8) {
+  Simulation sim = testing::crushed_prism({}, cells_x, 8, std::move(ranks), scattered);
   sim.run(steps);
   return figures_after_a_step(sim);
 }
@@ -118,6 +179,26 @@ TEST(Domain, RanksGiveTheOneRankSimulationBitForBit) {
     // The prism shortens along the slabs' axis: particles cross the cuts and change rank.
     EXPECT_GT(got[0].migrations, 0u) << size << " ranks";
   }
+}
+
+// Boxes rather than slabs: a prism 3 cells long (0.06 x 0.04 x 0.04 m) in 4 parts is cut across x,
+// then each half across y, so that particles cross cuts of two directions as it is crushed.
+TEST(Domain, FourRanksInBoxesGiveTheOneRankSimulationBitForBit) {
+  flush_subnormals_to_zero();
+  constexpr std::uint64_t kSteps = 3000;
+  const Figures one = run_prism(kSteps, nullptr, false, 3);
+  ASSERT_GT(one.state.failures.tensile + one.state.failures.shear, 0u);
+  testing::ThreadRanks ranks(4);
+  std::mutex m;
+  std::vector<Figures> got(4);
+  ranks.run([&](std::shared_ptr<const Communicator> comm) {
+    flush_subnormals_to_zero();
+    Figures f = run_prism(kSteps, comm, false, 3);
+    const std::lock_guard lock(m);
+    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
+  });
+  for (int r = 0; r < 4; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, 4);
+  EXPECT_GT(got[0].migrations, 0u);
 }
 
 // Who owns what changes no bit: particles dealt to 3 ranks by index, so that most interactions

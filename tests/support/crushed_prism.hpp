@@ -8,7 +8,7 @@ namespace cdem::testing {
 
 // 16 * cells_x particles; `coordination` below 12 leaves close pairs unlinked, so that contacts
 // form early. The same arguments always give the same simulation. ranks: shared by that many
-// ranks, in slabs (solver/domain.hpp), when given; scattered: each particle to a rank by its index
+// ranks, in the parts of a bisection (solver/bisection.hpp), when given; scattered: each particle to a rank by its index
 // instead, with no geometry at all (fixed, no migration).
 inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x = 4, double coordination = 8,
                                 std::shared_ptr<const Communicator> ranks = nullptr, bool scattered = false) {
@@ -23,7 +23,7 @@ inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x =
   high.velocity = {-3.0, 0, 0};
   low.prescribe[1] = low.prescribe[2] = high.prescribe[1] = high.prescribe[2] = false;
   Domain domain;
-  if (ranks && !scattered) domain = Domain::slabs(ranks, a.spheres.centre, 1);
+  if (ranks && !scattered) domain = Domain::bisected(ranks, a.spheres.centre, 1);
   if (ranks && scattered) {
     std::vector<std::uint16_t> owner(a.spheres.size());
     for (std::size_t i = 0; i < owner.size(); ++i) owner[i] = static_cast<std::uint16_t>((7 * i + 3) % ranks->size());
