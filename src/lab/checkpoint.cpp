@@ -229,7 +229,11 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
   file.commit();
 }
 
-CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std::uint64_t fingerprint) {
+namespace {
+
+// The checked contents of a checkpoint file; the file is unmapped when this returns, before the
+// simulation takes the snapshot apart.
+CheckpointContents parse_checkpoint(const std::string& path, std::uint64_t fingerprint, SimulationSnapshot& s) {
   MappedFile file;  // every rank reads it: mapped, the ranks of a machine share its pages
   map_checkpoint(path, file);
   const std::string_view bytes = file.bytes();
@@ -252,9 +256,16 @@ CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std
 
   BinaryReader body(covered.substr(header.offset()), path, kWhat, kAdvice);
   CheckpointContents contents{body.get_string()};
-  SimulationSnapshot s;
   Load{body}(s);
   body.expect_end();
+  return contents;
+}
+
+}  // namespace
+
+CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std::uint64_t fingerprint) {
+  SimulationSnapshot s;
+  CheckpointContents contents = parse_checkpoint(path, fingerprint, s);
   const std::size_t links = sim.link_count();  // of the whole specimen (collective on several ranks)
   if (s.particles.size() != sim.particles().size() || s.links.size() != links)
     throw InputError(fmt::format("{}: the checkpoint holds {} particles and {} links, the case gives {} and {}: it was "
@@ -262,7 +273,7 @@ CheckpointContents read_checkpoint(const std::string& path, Simulation& sim, std
                                  path, s.particles.size(), s.links.size(), sim.particles().size(), links, kAdvice));
   check_plausible(path, s.particles, sim.particles());
   try {
-    sim.restore(s);
+    sim.restore(std::move(s));
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}: {}", path, e.what(), kAdvice));
   }

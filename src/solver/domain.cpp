@@ -173,7 +173,10 @@ InteractionList Domain::local_part(InteractionList list) const {
   for (std::size_t k = 0; k < list.size() && all_local && distributed(); ++k)
     all_local = owns(list.a[k]) || owns(list.b[k]);
   if (all_local) return list;
+  std::size_t held = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) held += owns(list.a[k]) || owns(list.b[k]);
   InteractionList out(list.layout);
+  out.reserve(held);
   for (std::size_t k = 0; k < list.size(); ++k)
     if (owns(list.a[k]) || owns(list.b[k])) copy_with_actions(list, k, out);
   return out;

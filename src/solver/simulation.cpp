@@ -129,14 +129,18 @@ void Simulation::adopt_lists() {
   rebuild_due_ = options_.detect_contacts && !position_at_build_.empty() && verlet_needs_rebuild();
 }
 
-void Simulation::restore(const SimulationSnapshot& s) {
+void Simulation::restore(const SimulationSnapshot& s) { restore(SimulationSnapshot(s)); }
+
+void Simulation::restore(SimulationSnapshot&& s) {
   if (const std::string why = snapshot_misfit(s, particles_.size(), options_.detect_contacts, *model_); !why.empty())
     throw InputError(fmt::format("cannot restore the simulation state: {}", why));
-  particles_ = s.particles;
-  links_ = domain_.local_part(s.links);
-  candidates_ = domain_.local_part(s.candidates);
-  position_at_build_ = s.position_at_build;
-  groups_ = s.groups;
+  links_ = {};  // this state goes before the snapshot's is taken apart: never both whole in memory
+  candidates_ = {};
+  particles_ = std::move(s.particles);
+  links_ = domain_.local_part(std::move(s.links));
+  candidates_ = domain_.local_part(std::move(s.candidates));
+  position_at_build_ = std::move(s.position_at_build);
+  groups_ = std::move(s.groups);
   ramp_ = s.ramp;
   dt_ = s.dt;
   dt_critical_ = s.dt_critical;

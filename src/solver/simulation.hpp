@@ -76,6 +76,7 @@ class Simulation {
   // any rank count can restore it.
   SimulationSnapshot snapshot() const;
   void restore(const SimulationSnapshot& s);
+  void restore(SimulationSnapshot&& s);  // the same, taking the snapshot's arrays (no second copy)
 
   void step();
   const ThreadGovernor& threads() const { return governor_; }
