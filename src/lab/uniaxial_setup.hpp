@@ -37,7 +37,7 @@ double quasi_static_elastic_rate(const LabCase& c, double net_length, double kin
 // The solver over the assembly: DE density = concrete density / compactness (docs/model.md 2), the
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
 // docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed). ranks: the MPI
-// ranks that share it, slabs along the specimen's longest axis (solver/domain.hpp); one when null.
+// ranks that share it, the parts of a recursive coordinate bisection (solver/bisection.hpp); one when null.
 Simulation make_uniaxial_simulation(const Assembly& assembly, const LabCase& c, LoadDirection direction,
                                     double strain_rate, std::shared_ptr<const Communicator> ranks = nullptr);
 

@@ -176,7 +176,7 @@ TEST(Domain, RanksGiveTheOneRankSimulationBitForBit) {
       got[static_cast<std::size_t>(comm->rank())] = std::move(f);
     });
     for (int r = 0; r < size; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, size);
-    // The prism shortens along the slabs' axis: particles cross the cuts and change rank.
+    // The prism shortens across the cuts (slabs at 2 and 3 ranks): particles cross them and change rank.
     EXPECT_GT(got[0].migrations, 0u) << size << " ranks";
   }
 }
