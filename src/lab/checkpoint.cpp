@@ -204,12 +204,8 @@ void check_plausible(const std::string& path, const Particles& saved, const Part
   }
 }
 
-}  // namespace
-
-void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& lab_state,
-                      std::uint64_t fingerprint) {
-  const SimulationSnapshot snapshot = sim.snapshot();  // collective on several ranks: the first one writes
-  if (sim.domain().rank() != 0) return;
+void write_snapshot_file(const std::string& path, const SimulationSnapshot& snapshot, const std::string& lab_state,
+                         std::uint64_t fingerprint) {
   // Streamed to the file with its checksum, so that the file is never whole in memory as well.
   AtomicFileWriter file(path);
   std::uint64_t checksum = kFingerprintBasis;
@@ -227,6 +223,15 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const std:
   end.put(checksum);
   file.append(end.bytes());
   file.commit();
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, Simulation& sim, const std::string& lab_state,
+                      std::uint64_t fingerprint) {
+  sim.lend_snapshot([&](const SimulationSnapshot& snapshot) {  // collective on several ranks: the first one writes
+    if (sim.domain().rank() == 0) write_snapshot_file(path, snapshot, lab_state, fingerprint);
+  });
 }
 
 namespace {

@@ -17,7 +17,7 @@ namespace cdem {
 // the previous checkpoint in place). On several ranks every rank calls it and the first writes the
 // whole specimen, which any rank count can resume. `fingerprint` identifies the case and the specimen, so that a
 // checkpoint is never resumed against another case. Throws RunError when the file cannot be written.
-void write_checkpoint(const std::string& path, const Simulation& sim, const std::string& lab_state,
+void write_checkpoint(const std::string& path, Simulation& sim, const std::string& lab_state,
                       std::uint64_t fingerprint);
 
 struct CheckpointContents {

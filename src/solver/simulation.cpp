@@ -117,6 +117,36 @@ SimulationSnapshot Simulation::snapshot() const {
   return s;
 }
 
+void Simulation::lend_snapshot(const std::function<void(const SimulationSnapshot&)>& use) {
+  const bool whole_here = domain_.rank() == 0, distributed = domain_.distributed();
+  SimulationSnapshot s{std::string(model_->name()), {}, {}, {}, {}, groups_, ramp_, dt_, dt_critical_, dt_fixed_,
+                       dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_, times_};
+  if (distributed) {
+    s.links = domain_.whole_list(links_);
+    s.candidates = domain_.whole_list(candidates_);
+    domain_.gather_particles(particles_, false);  // the others' entries here are read by no step
+  } else {
+    s.links = std::move(links_);
+    s.candidates = std::move(candidates_);
+  }
+  if (whole_here) s.particles = std::move(particles_);
+  s.position_at_build = std::move(position_at_build_);
+  struct GiveBack {  // even when `use` throws
+    Simulation& sim;
+    SimulationSnapshot& s;
+    bool whole_here, distributed;
+    ~GiveBack() {
+      if (whole_here) sim.particles_ = std::move(s.particles);
+      if (!distributed) {
+        sim.links_ = std::move(s.links);
+        sim.candidates_ = std::move(s.candidates);
+      }
+      sim.position_at_build_ = std::move(s.position_at_build);
+    }
+  } give_back{*this, s, whole_here, distributed};
+  use(s);
+}
+
 // The lists just set: what this rank counts, the gathering order, the ghosts they need.
 void Simulation::adopt_lists() {
   link_counted_ = domain_.counted(links_);

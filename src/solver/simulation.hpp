@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,6 +78,10 @@ class Simulation {
   SimulationSnapshot snapshot() const;
   void restore(const SimulationSnapshot& s);
   void restore(SimulationSnapshot&& s);  // the same, taking the snapshot's arrays (no second copy)
+  // The snapshot lent to `use` (a checkpoint writer) without a copy of the state: on one rank the
+  // arrays move into it and back, on several the first rank gathers the particles in place. The
+  // state is whole again when this returns or throws. Collective on several ranks.
+  void lend_snapshot(const std::function<void(const SimulationSnapshot&)>& use);
 
   void step();
   const ThreadGovernor& threads() const { return governor_; }

@@ -231,6 +231,24 @@ TEST_F(CheckpointFile, RefusesAnotherParticleOrLinkCount) {
   EXPECT_CONTAINS(message, "links");
 }
 
+// The checkpoint writer borrows the state rather than copying it: what it sees is the snapshot, and
+// the simulation is whole again afterwards, also when the writer throws (a full disk).
+TEST(Checkpoint, ALentSnapshotIsTheSnapshotAndTheStateComesBack) {
+  Simulation sim = testing::crushed_prism();
+  sim.run(500);
+  const SimulationSnapshot before = sim.snapshot();
+  bool seen = false;
+  sim.lend_snapshot([&](const SimulationSnapshot& s) {
+    seen = true;
+    EXPECT_EQ(testing::state_difference(before, s), "");
+  });
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(testing::state_difference(before, sim.snapshot()), "");
+  EXPECT_THROW(sim.lend_snapshot([](const SimulationSnapshot&) { throw RunError("disk full"); }), RunError);
+  EXPECT_EQ(testing::state_difference(before, sim.snapshot()), "");
+  EXPECT_GT(before.links.size(), 0u);
+}
+
 TEST(Checkpoint, FingerprintIsFnv1a64) {
   EXPECT_EQ(fingerprint_of(""), 0xcbf29ce484222325ull);  // the offset basis
   EXPECT_EQ(fingerprint_of("a"), 0xaf63dc4c8601ec8cull);

@@ -201,6 +201,34 @@ TEST(Domain, FourRanksInBoxesGiveTheOneRankSimulationBitForBit) {
   EXPECT_GT(got[0].migrations, 0u);
 }
 
+// A checkpoint borrows the state (Simulation::lend_snapshot): the first rank's view of it is the
+// one-rank snapshot, and the ranks go on from the state they lent, bit for bit.
+TEST(Domain, ALentSnapshotIsTheWholeStateAndTheRanksGoOn) {
+  flush_subnormals_to_zero();
+  Simulation at_half = testing::crushed_prism({}, 8, 8);
+  at_half.run(1500);
+  const SimulationSnapshot expected = at_half.snapshot();
+  const Figures whole = run_prism(2499, nullptr);
+  testing::ThreadRanks two(2);
+  std::mutex m;
+  std::vector<Figures> got(2);
+  two.run([&](std::shared_ptr<const Communicator> comm) {
+    flush_subnormals_to_zero();
+    Simulation sim = testing::crushed_prism({}, 8, 8, comm);
+    sim.run(1500);
+    std::string difference = "not lent";
+    sim.lend_snapshot([&](const SimulationSnapshot& s) {
+      difference = comm->rank() == 0 ? testing::state_difference(expected, s) : "";
+    });
+    sim.run(999);
+    Figures f = figures_after_a_step(sim);
+    const std::lock_guard lock(m);
+    EXPECT_EQ(difference, "") << "rank " << comm->rank();
+    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
+  });
+  for (int r = 0; r < 2; ++r) expect_same(whole, got[static_cast<std::size_t>(r)], r, 2);
+}
+
 // Who owns what changes no bit: particles dealt to 3 ranks by index, so that most interactions
 // cross ranks and every rank holds ghosts all over the specimen.
 TEST(Domain, AnyOwnershipGivesTheSameBits) {
