@@ -107,20 +107,25 @@ Simulation::Simulation(Particles particles, InteractionList links, const Materia
   dt_previous_ = dt_;
 }
 
+SimulationSnapshot Simulation::snapshot_scalars() const {
+  return {std::string(model_->name()), {}, {}, {}, {}, groups_, ramp_, dt_, dt_critical_, dt_fixed_, dt_previous_,
+          time_, steps_, steps_since_refresh_, contacts_created_, failures_, times_};
+}
+
 SimulationSnapshot Simulation::snapshot() const {
   const bool whole_here = domain_.rank() == 0;  // several ranks: the first holds the whole and writes it
-  SimulationSnapshot s{std::string(model_->name()), whole_here ? particles_ : Particles{}, domain_.whole_list(links_),
-                       domain_.whole_list(candidates_), position_at_build_, groups_, ramp_, dt_, dt_critical_,
-                       dt_fixed_, dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_,
-                       times_};
+  SimulationSnapshot s = snapshot_scalars();
+  if (whole_here) s.particles = particles_;
+  s.links = domain_.whole_list(links_);
+  s.candidates = domain_.whole_list(candidates_);
+  s.position_at_build = position_at_build_;
   domain_.gather_particles_to_first(particles_, whole_here ? &s.particles : nullptr);
   return s;
 }
 
 void Simulation::lend_snapshot(const std::function<void(const SimulationSnapshot&)>& use) {
   const bool whole_here = domain_.rank() == 0, distributed = domain_.distributed();
-  SimulationSnapshot s{std::string(model_->name()), {}, {}, {}, {}, groups_, ramp_, dt_, dt_critical_, dt_fixed_,
-                       dt_previous_, time_, steps_, steps_since_refresh_, contacts_created_, failures_, times_};
+  SimulationSnapshot s = snapshot_scalars();
   if (distributed) {
     s.links = domain_.whole_list(links_);
     s.candidates = domain_.whole_list(candidates_);

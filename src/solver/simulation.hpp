@@ -141,6 +141,7 @@ class Simulation {
   std::vector<double> particle_damage() const;  // broken / initial links of each particle
 
  private:
+  SimulationSnapshot snapshot_scalars() const;  // the snapshot's scalars, its arrays empty
   std::string first_non_finite() const;
   bool verlet_needs_rebuild() const;  // collective
   bool moved_half_skin() const;
