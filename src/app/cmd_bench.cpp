@@ -4,6 +4,8 @@
 #include <chrono>
 #include <memory>
 
+#include <sys/resource.h>
+
 #include "app/commands.hpp"
 #include "app/input_context.hpp"
 #include "input/case.hpp"
@@ -37,11 +39,15 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(static_cast<std::uint64_t>(opt->steps));
     // The slowest rank's time is the run's; the ghosts and bytes are the ranks' totals.
+    // The peak resident memory of this process since it started (packing included).
+    struct rusage usage {};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const auto peak_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;  // Linux counts in kB
     double slowest[] = {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                        ranks->seconds() - communication_before};
+                        ranks->seconds() - communication_before, static_cast<double>(peak_bytes)};
     ranks->max(slowest);
     std::int64_t shared[] = {static_cast<std::int64_t>(sim.domain().ghost_count()),
-                             static_cast<std::int64_t>(sim.domain().ghost_bytes_per_step())};
+                             static_cast<std::int64_t>(sim.domain().ghost_bytes_per_step()), peak_bytes};
     ranks->sum(shared);
     const std::size_t links = sim.link_count(), broken = sim.failures().tensile + sim.failures().shear;
     if (ranks->rank() != 0) return;
@@ -54,11 +60,13 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
                broken, t.detection, t.laws, t.gather, t.integration);
     fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"threads_at_end\":{},"
                "\"thread_changes\":{},\"ranks\":{},\"ghosts\":{},\"ghost_fraction\":{:.4g},"
-               "\"exchanged_bytes_per_step\":{},\"communication_s\":{:.6g},"
+               "\"exchanged_bytes_per_step\":{},\"communication_s\":{:.6g},\"peak_memory_bytes\":{},"
+               "\"peak_memory_per_rank_bytes\":{:.0f},\"memory_per_particle_bytes\":{:.0f},"
                "\"wall_s\":{:.6g},\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
                a.spheres.size(), links, opt->steps, omp_get_max_threads(), sim.threads().threads(),
                sim.threads().changes(), ranks->size(), shared[0],
-               static_cast<double>(shared[0]) / static_cast<double>(a.spheres.size()), shared[1], slowest[1], wall,
+               static_cast<double>(shared[0]) / static_cast<double>(a.spheres.size()), shared[1], slowest[1], shared[2],
+               slowest[2], static_cast<double>(shared[2]) / static_cast<double>(a.spheres.size()), wall,
                static_cast<double>(a.spheres.size()) * steps / wall, static_cast<double>(links) * steps / wall);
   });
 }

@@ -329,6 +329,12 @@ TEST(Cli, BenchPrintsOneJsonLine) {
   EXPECT_GE(particles, 8000);
   EXPECT_LE(particles, 10000);
   EXPECT_NEAR(links / particles, 5.2, 0.3);
+  // Memory in bytes (not kB): at least the links' state (234 bytes each), and the figures agree.
+  const double peak = number("peak_memory_bytes"), per_particle = number("memory_per_particle_bytes");
+  EXPECT_GE(peak, 234 * links);
+  EXPECT_LT(per_particle, 50e3);
+  EXPECT_NEAR(per_particle, peak / particles, 1.0);
+  EXPECT_EQ(number("peak_memory_per_rank_bytes"), peak);  // one rank
 }
 
 // The peer comparison case needs the peer packing; without it the program names the key to set.
