@@ -138,6 +138,20 @@ Figures run_prism(std::uint64_t steps, std::shared_ptr<const Communicator> ranks
   return figures_after_a_step(sim);
 }
 
+// The prism run on `size` thread-ranks: each rank's figures, by rank.
+std::vector<Figures> prism_on_ranks(int size, std::uint64_t steps, bool scattered = false, int cells_x = 8) {
+  testing::ThreadRanks ranks(size);
+  std::mutex m;
+  std::vector<Figures> got(static_cast<std::size_t>(size));
+  ranks.run([&](std::shared_ptr<const Communicator> comm) {
+    flush_subnormals_to_zero();
+    Figures f = run_prism(steps, comm, scattered, cells_x);
+    const std::lock_guard lock(m);
+    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
+  });
+  return got;
+}
+
 void expect_same(const Figures& one, const Figures& f, int rank, int size) {
   const std::string at = " on rank " + std::to_string(rank) + " of " + std::to_string(size);
   // The first rank's snapshot is the whole specimen; the others hold its scalars only.
@@ -166,15 +180,7 @@ TEST(Domain, RanksGiveTheOneRankSimulationBitForBit) {
   ASSERT_GT(one.state.contacts_created, 10u);
   ASSERT_GT(one.contacts, 0u);
   for (int size : {2, 3}) {
-    testing::ThreadRanks ranks(size);
-    std::mutex m;
-    std::vector<Figures> got(static_cast<std::size_t>(size));
-    ranks.run([&](std::shared_ptr<const Communicator> comm) {
-      flush_subnormals_to_zero();
-      Figures f = run_prism(kSteps, comm);
-      const std::lock_guard lock(m);
-      got[static_cast<std::size_t>(comm->rank())] = std::move(f);
-    });
+    const std::vector<Figures> got = prism_on_ranks(size, kSteps);
     for (int r = 0; r < size; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, size);
     // The prism shortens across the cuts (slabs at 2 and 3 ranks): particles cross them and change rank.
     EXPECT_GT(got[0].migrations, 0u) << size << " ranks";
@@ -188,15 +194,7 @@ TEST(Domain, FourRanksInBoxesGiveTheOneRankSimulationBitForBit) {
   constexpr std::uint64_t kSteps = 3000;
   const Figures one = run_prism(kSteps, nullptr, false, 3);
   ASSERT_GT(one.state.failures.tensile + one.state.failures.shear, 0u);
-  testing::ThreadRanks ranks(4);
-  std::mutex m;
-  std::vector<Figures> got(4);
-  ranks.run([&](std::shared_ptr<const Communicator> comm) {
-    flush_subnormals_to_zero();
-    Figures f = run_prism(kSteps, comm, false, 3);
-    const std::lock_guard lock(m);
-    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
-  });
+  const std::vector<Figures> got = prism_on_ranks(4, kSteps, false, 3);
   for (int r = 0; r < 4; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, 4);
   EXPECT_GT(got[0].migrations, 0u);
 }
@@ -234,15 +232,7 @@ TEST(Domain, ALentSnapshotIsTheWholeStateAndTheRanksGoOn) {
 TEST(Domain, AnyOwnershipGivesTheSameBits) {
   flush_subnormals_to_zero();
   const Figures one = run_prism(2000, nullptr);
-  testing::ThreadRanks ranks(3);
-  std::mutex m;
-  std::vector<Figures> got(3);
-  ranks.run([&](std::shared_ptr<const Communicator> comm) {
-    flush_subnormals_to_zero();
-    Figures f = run_prism(2000, comm, true);
-    const std::lock_guard lock(m);
-    got[static_cast<std::size_t>(comm->rank())] = std::move(f);
-  });
+  const std::vector<Figures> got = prism_on_ranks(3, 2000, true);
   for (int r = 0; r < 3; ++r) expect_same(one, got[static_cast<std::size_t>(r)], r, 3);
   EXPECT_EQ(got[0].migrations, 0u);
 }
