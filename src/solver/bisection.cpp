@@ -26,12 +26,6 @@ int longest_axis_of(const std::vector<Vec3>& positions, const std::vector<std::u
 
 }  // namespace
 
-int longest_axis(const std::vector<Vec3>& positions) {
-  std::vector<std::uint32_t> all(positions.size());
-  std::iota(all.begin(), all.end(), 0u);
-  return longest_axis_of(positions, all);
-}
-
 Bisection::Bisection(const std::vector<Vec3>& positions, int ranks, std::size_t min_per_rank) {
   const std::size_t n = positions.size();
   if (ranks < 1 || ranks > std::numeric_limits<std::uint16_t>::max())

@@ -41,6 +41,4 @@ class Bisection {
   std::vector<Cut> cuts_;  // the first one splits all ranks
 };
 
-int longest_axis(const std::vector<Vec3>& positions);  // 0, 1 or 2 (x first on a tie); positions not empty
-
 }  // namespace cdem
