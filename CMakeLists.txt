@@ -162,6 +162,8 @@ if(CDEM_TESTS)
 
   add_test(NAME Install.RunsTheExamplesFromAnyFolder
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/install_test.sh ${CMAKE_BINARY_DIR})
+  # scripts/paper_report.py's estimates of nu on a snapshot with a known field (Debian's Python: vtk9, numpy).
+  add_test(NAME PaperReport.PoissonEstimates COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_paper_report.py)
   if(CDEM_MPI)  # mpirun -n 1, 2, 3 against one process, and a checkpoint resumed on other rank counts
     foreach(what ranks resume)
       add_test(NAME Mpi.SameBitsOnAnyRankCount_${what}

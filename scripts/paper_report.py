@@ -179,6 +179,83 @@ def figure8(runs, md, figures):
               f"{(1 - (1 - 4.24 * 0.2) / 1.2) / (alpha + (1 - 4.24 * 0.2) / 1.2):.3f}.\n")
 
 
+def poisson_two_ways(test_dir):
+    """nu of an elastic test from its last damage snapshot, by cdem's least-squares fit and by the paper's
+    average of per-DE ratios u_k / (x_k - x_centre) (section 2.3), over the specimen DEs deeper than 2 mean radii
+    (the per-DE ratios also leave out the DEs within 2 mean radii of the centre planes: the "neutral axis")."""
+    import glob
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(sorted(glob.glob(os.path.join(test_dir, "damage_*.vtu")))[-1])
+    reader.Update()
+    grid = reader.GetOutput()
+    data = grid.GetPointData()
+    u = vtk_to_numpy(data.GetArray("displacement"))
+    x = vtk_to_numpy(grid.GetPoints().GetData()) - u  # the initial centres
+    radius, group = vtk_to_numpy(data.GetArray("radius")), vtk_to_numpy(data.GetArray("group"))
+    specimen = group == 0
+    lo, hi = x[specimen].min(0), x[specimen].max(0)
+    margin = 2 * radius.mean()
+    inside = specimen & np.all((x > lo + margin) & (x < hi - margin), axis=1)
+    axis = int(np.argmax(hi - lo))
+    lateral = [k for k in range(3) if k != axis]
+    design = np.c_[np.ones(inside.sum()), x[inside] - x[inside].mean(0)]
+    gradient = np.linalg.lstsq(design, u[inside], rcond=None)[0][1:].T
+    nu_fit = -np.mean([gradient[k, k] for k in lateral]) / gradient[axis, axis]
+    centre = 0.5 * (lo + hi)
+    ratio = []
+    for k in range(3):
+        offset = x[:, k] - centre[k]
+        keep = inside & (np.abs(offset) > margin)
+        ratio.append(np.mean(u[keep, k] / offset[keep]))
+    nu_average = -np.mean([ratio[k] for k in lateral]) / ratio[axis]
+    return nu_fit, nu_average, int(inside.sum())
+
+
+def poisson_ratio_study(runs, md, reference):
+    """What moves nu on this packing: the estimator, the coordination, the compactness and the mesh."""
+    ref = [(E, nu) for t, E, nu in reference if t == 4]
+    md.append("## Why ν stays high: what moves it on this packing\n")
+    md.append("ν of the reference prism (Table 1's first row) against what could explain its +9 %, each an elastic test "
+              "with the paper's MTL α, β, γ and βr = 5, one setting changed at a time (study `nu_*`).\n")
+    md.append("| change | E (GPa) | ν | error ν |")
+    md.append("| --- | ---: | ---: | ---: |")
+    if ref:
+        md.append(f"| none (the reference) | {ref[0][0] / 1e9:.2f} | {ref[0][1]:.4f} | {err(ref[0][1], NU_TARGET):+.1f} % |")
+    test_dir = os.path.join(runs, "table1", read_sweep(os.path.join(runs, "table1"))[0]["run"], "elastic")
+    estimators = None
+    try:
+        estimators = poisson_two_ways(test_dir)
+    except (ImportError, OSError, IndexError, ValueError) as e:
+        print(f"paper_report: the per-DE estimate of nu is left out ({e})", file=sys.stderr)
+    if estimators:
+        nu_fit, nu_average, n = estimators
+        md.append(f"| the paper's estimator: the average of the {n} interior DEs' ratios u/(x - x_centre) instead of "
+                  f"the least-squares fit ({nu_fit:.4f} over the same DEs) | – | {nu_average:.4f} | "
+                  f"{err(nu_average, NU_TARGET):+.1f} % |")
+    for study, key, label in (("nu_coordination", "specimen.coordination", "coordination Z over the interior"),
+                              ("nu_compactness", "specimen.target_compactness", "target compactness (0.615)"),
+                              ("nu_mesh", "specimen.box_mesh", "box mesh (structured)")):
+        folder = os.path.join(runs, study)
+        if not os.path.exists(os.path.join(folder, "sweep.csv")):
+            continue
+        for r in read_sweep(folder):
+            E, nu = float(r["young_modulus"]), float(r["poisson_ratio"])
+            md.append(f"| {label} = {r[key]} | {E / 1e9:.2f} | {nu:.4f} | {err(nu, NU_TARGET):+.1f} % |")
+    spread = []
+    for name, values in (("the refinement (Table 1)", [nu for _, _, nu in reference]),
+                         ("βr (Table 4)", [float(r["poisson_ratio"]) for r in read_sweep(os.path.join(runs, "table4"))])):
+        if values:
+            spread.append(f"{min(values):.4f}-{max(values):.4f} over {name}")
+    md.append(f"\nν spans {' and '.join(spread)}. Only the coordination moves it much, "
+              "and E with it (E nearly doubles from Z = 10 to 14); Z = 12 is the paper's. With the paper's "
+              "α, β, γ, ν = 0.20 needs another fabric than this packing's; the paper's own modifications of the "
+              "packing, which may make the difference, are not described (section 2.1: \"some modifications ... to "
+              "better represent contour lines and corners\"). "
+              "`cdem calibrate` reaches ν within 1 % by identifying α, β, γ on this packing.\n")
+
+
 def curve_panel(ax, items, title):
     for path, label in items:
         if os.path.exists(path):
@@ -402,6 +479,7 @@ def main(runs, out_md, figures):
     table2(runs, md, reference)
     table4(runs, md)
     figure8(runs, md, figures)
+    poisson_ratio_study(runs, md, reference)
     table6(runs, md, figures)
     table7(runs, md, figures)
     figures_curves(runs, md, figures)

@@ -1,27 +1,30 @@
 #!/usr/bin/env bash
 # Reproduces the paper's tables and figures (Omar & Daudeville 2026, Tables 1, 2, 4, 6, 7 and
-# Figures 8-11, 15-17, 20) with the paper's own parameters on cdem's packing, then calibrates its
-# three concretes on this packing (Tables 5 and 6 again), and writes docs/paper-reproduction.md with
-# its figures in docs/paper-reproduction/.
+# Figures 8-11, 15-17, 20) with the paper's own parameters on cdem's packing (with
+# --with-calibration it also calibrates the three concretes on this packing: Tables 5 and 6 again),
+# and writes docs/paper-reproduction.md with its figures in docs/paper-reproduction/.
 #
-#   scripts/reproduce-paper.sh [--threads N] [--out DIR] [--fresh]
+#   scripts/reproduce-paper.sh [--threads N] [--out DIR] [--fresh] [--with-calibration]
 #
 # Every study is a `cdem sweep` or `cdem run` into DIR (default out/paper), run with --resume: a
-# second call keeps what finished and only redoes what is missing (--fresh: start again). About
-# 65 minutes on 2 cores, half of it the three calibrations (README "Reproducing the paper"). The parameters are NOT tuned here: the
-# point is to show what the paper's set gives on this packing.
+# second call keeps what finished and only redoes what is missing (--fresh: start again). The
+# paper's studies take about 25 minutes on 2 cores; --with-calibration adds the three calibrations
+# and the seed scatter, about 35 minutes more (README "Reproducing the paper"). The parameters are
+# NOT tuned here: the point is to show what the paper's set gives on this packing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 threads=2
 out=out/paper
 fresh=0
+calibrate=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --threads) threads="$2"; shift ;;
     --out) out="$2"; shift ;;
     --fresh) fresh=1 ;;
-    -h|--help) sed -n '2,12s/^# \{0,1\}//p' "$0"; exit 0 ;;
+    --with-calibration) calibrate=1 ;;
+    -h|--help) sed -n '2,13s/^# \{0,1\}//p' "$0"; exit 0 ;;
     *) echo "reproduce-paper: unknown option '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -71,13 +74,19 @@ study fig15_beta_r sweep "$c50" --set test.type=compression "${preliminary[@]}" 
 study fig15_eta sweep "$c50" --set test.type=compression "${preliminary[@]}" --vary material.mtl.eta=1,5,10
 # Figure 16: tension without the MTL (with it: table6_c50_reference).
 study fig16 run "$c50" --set test.type=tension "${base[@]}"
-# Beyond the paper: each concrete calibrated on this packing (cdem calibrate), our Tables 5 and 6.
-for concrete in c50 r30a7_dry r30a7_wet42; do
-  study "calibrate_$concrete" calibrate "examples/calibrate_$concrete.yaml"
-done
-# The scatter over packings: the calibrated C50 on five grids whose nodes the seed moves by up to a
-# tenth of a cell (specimen.mesh_jitter; on the exact grid every seed gives the same packing).
-study seeds_c50 sweep "$out/calibrate_c50/calibrated.yaml" --set specimen.mesh_jitter=0.1 --vary specimen.seed=1,2,3,4,5
+# Why nu stays high: the settings that could move it, one at a time (elastic tests).
+study nu_coordination sweep "$c50" "${elastic[@]}" --vary specimen.coordination=10,14
+study nu_compactness sweep "$c50" "${elastic[@]}" --vary specimen.target_compactness=0.58,0.60,0.63
+study nu_mesh sweep "$c50" "${elastic[@]}" --vary specimen.box_mesh=unstructured
+if [ "$calibrate" = 1 ]; then
+  # Beyond the paper: each concrete calibrated on this packing (cdem calibrate), our Tables 5 and 6.
+  for concrete in c50 r30a7_dry r30a7_wet42; do
+    study "calibrate_$concrete" calibrate "examples/calibrate_$concrete.yaml"
+  done
+  # The scatter over packings: the calibrated C50 on five grids whose nodes the seed moves by up to a
+  # tenth of a cell (specimen.mesh_jitter; on the exact grid every seed gives the same packing).
+  study seeds_c50 sweep "$out/calibrate_c50/calibrated.yaml" --set specimen.mesh_jitter=0.1 --vary specimen.seed=1,2,3,4,5
+fi
 
 /usr/bin/python3 scripts/paper_report.py "$out" docs/paper-reproduction.md docs/paper-reproduction
 echo "reproduce-paper: -> docs/paper-reproduction.md (figures in docs/paper-reproduction/), runs in $out/" >&2
