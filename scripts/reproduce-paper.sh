@@ -8,8 +8,8 @@
 #
 # Every study is a `cdem sweep` or `cdem run` into DIR (default out/paper), run with --resume: a
 # second call keeps what finished and only redoes what is missing (--fresh: start again). The
-# paper's studies take about 25 minutes on 2 cores; --with-calibration adds the three calibrations
-# and the seed scatter, about 35 minutes more (README "Reproducing the paper"). The parameters are
+# paper's studies take about 23 minutes on 2 cores; --with-calibration adds the three calibrations
+# and the seed scatter, about 47 minutes more (README "Reproducing the paper"). The parameters are
 # NOT tuned here: the point is to show what the paper's set gives on this packing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
