@@ -159,6 +159,9 @@ if(CDEM_TESTS)
     CDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CDEM_BINARY="$<TARGET_FILE:cdem>")
   add_dependencies(cdem_tests cdem)
   gtest_discover_tests(cdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # The tests' own code (checks, small reference solutions) is not what runs long; at -O1 it builds in
+  # 113 s instead of 150 s on 2 cores, the program's stages stay at -O3. IEEE semantics either way.
+  target_compile_options(cdem_tests PRIVATE -O1)
 
   add_test(NAME Install.RunsTheExamplesFromAnyFolder
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/install_test.sh ${CMAKE_BINARY_DIR})
