@@ -161,11 +161,11 @@ if(CDEM_TESTS)
   gtest_discover_tests(cdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   # The tests' own code (checks, small reference solutions) is not what runs long; at -O1 it builds in
   # 113 s instead of 150 s on 2 cores, the program's stages stay at -O3. IEEE semantics either way.
-  target_compile_options(cdem_tests PRIVATE -O1)
+  target_compile_options(cdem_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 
   add_test(NAME Install.RunsTheExamplesFromAnyFolder
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/install_test.sh ${CMAKE_BINARY_DIR})
-  # scripts/paper_report.py's estimates of nu on a snapshot with a known field (Debian's Python: vtk9, numpy).
+  # scripts/paper_report.py's estimates of nu on a snapshot with a known field (Debian's Python: vtk9, numpy, matplotlib).
   add_test(NAME PaperReport.PoissonEstimates COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_paper_report.py)
   if(CDEM_MPI)  # mpirun -n 1, 2, 3 against one process, and a checkpoint resumed on other rank counts
     foreach(what ranks resume)

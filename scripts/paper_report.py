@@ -180,9 +180,10 @@ def figure8(runs, md, figures):
 
 
 def poisson_two_ways(test_dir):
-    """nu of an elastic test from its last damage snapshot, by cdem's least-squares fit and by the paper's
-    average of per-DE ratios u_k / (x_k - x_centre) (section 2.3), over the specimen DEs deeper than 2 mean radii
-    (the per-DE ratios also leave out the DEs within 2 mean radii of the centre planes: the "neutral axis")."""
+    """nu of an elastic test (loaded along x) from its last damage snapshot, by cdem's least-squares fit and by
+    the paper's average of per-DE ratios u_k / (x_k - x_centre) (section 2.3), over the specimen DEs deeper than 2
+    mean radii (the per-DE ratios also leave out the DEs within 2 mean radii of the centre planes: the "neutral
+    axis"). Raises ValueError when the snapshot has no axial strain."""
     import glob
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
@@ -198,17 +199,19 @@ def poisson_two_ways(test_dir):
     lo, hi = x[specimen].min(0), x[specimen].max(0)
     margin = 2 * radius.mean()
     inside = specimen & np.all((x > lo + margin) & (x < hi - margin), axis=1)
-    axis = int(np.argmax(hi - lo))
-    lateral = [k for k in range(3) if k != axis]
+    axis, lateral = 0, [1, 2]  # the virtual lab loads along x (src/lab/measurements.hpp)
     design = np.c_[np.ones(inside.sum()), x[inside] - x[inside].mean(0)]
     gradient = np.linalg.lstsq(design, u[inside], rcond=None)[0][1:].T
-    nu_fit = -np.mean([gradient[k, k] for k in lateral]) / gradient[axis, axis]
     centre = 0.5 * (lo + hi)
     ratio = []
     for k in range(3):
         offset = x[:, k] - centre[k]
         keep = inside & (np.abs(offset) > margin)
         ratio.append(np.mean(u[keep, k] / offset[keep]))
+    if not (np.isfinite(gradient[axis, axis]) and gradient[axis, axis] != 0 and np.isfinite(ratio[axis])
+            and ratio[axis] != 0):
+        raise ValueError("no axial strain in the snapshot")
+    nu_fit = -np.mean([gradient[k, k] for k in lateral]) / gradient[axis, axis]
     nu_average = -np.mean([ratio[k] for k in lateral]) / ratio[axis]
     return nu_fit, nu_average, int(inside.sum())
 
@@ -223,10 +226,11 @@ def poisson_ratio_study(runs, md, reference):
     md.append("| --- | ---: | ---: | ---: |")
     if ref:
         md.append(f"| none (the reference) | {ref[0][0] / 1e9:.2f} | {ref[0][1]:.4f} | {err(ref[0][1], NU_TARGET):+.1f} % |")
-    test_dir = os.path.join(runs, "table1", read_sweep(os.path.join(runs, "table1"))[0]["run"], "elastic")
+    runs_of_4 = [r["run"] for r in read_sweep(os.path.join(runs, "table1"))
+                 if int(float(r["specimen.tets_per_width"])) == 4]
     estimators = None
     try:
-        estimators = poisson_two_ways(test_dir)
+        estimators = poisson_two_ways(os.path.join(runs, "table1", runs_of_4[0], "elastic"))
     except (ImportError, OSError, IndexError, ValueError) as e:
         print(f"paper_report: the per-DE estimate of nu is left out ({e})", file=sys.stderr)
     if estimators:
@@ -252,8 +256,14 @@ def poisson_ratio_study(runs, md, reference):
               "and E with it (E nearly doubles from Z = 10 to 14); Z = 12 is the paper's. With the paper's "
               "α, β, γ, ν = 0.20 needs another fabric than this packing's; the paper's own modifications of the "
               "packing, which may make the difference, are not described (section 2.1: \"some modifications ... to "
-              "better represent contour lines and corners\"). "
-              "`cdem calibrate` reaches ν within 1 % by identifying α, β, γ on this packing.\n")
+              "better represent contour lines and corners\").")
+    calibration = os.path.join(runs, "calibrate_c50", "calibration.json")
+    if os.path.exists(calibration):
+        with open(calibration) as f:
+            achieved = json.load(f)["achieved"]["poisson_ratio"]
+        md[-1] += (f" `cdem calibrate` identifies α, β, γ on this packing and reaches ν = {achieved:.4f} for C50 "
+                   f"({err(achieved, NU_TARGET):+.2f} %, below).")
+    md.append("")
 
 
 def curve_panel(ax, items, title):
