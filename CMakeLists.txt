@@ -171,7 +171,9 @@ if(CDEM_TESTS)
     foreach(what ranks resume)
       add_test(NAME Mpi.SameBitsOnAnyRankCount_${what}
                COMMAND bash ${CMAKE_SOURCE_DIR}/tests/app/mpi_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${what})
-      set_tests_properties(Mpi.SameBitsOnAnyRankCount_${what} PROPERTIES TIMEOUT 600)
+      # Alone: its ranks meet at every step, so a core taken by another test stalls them all (the
+      # ranks test took 116-138 s beside the physics suite, 26 s alone).
+      set_tests_properties(Mpi.SameBitsOnAnyRankCount_${what} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
     endforeach()
   endif()
 
