@@ -201,7 +201,9 @@ if(CDEM_TESTS)
     target_link_libraries(cdem_physics_tests PRIVATE cdem_core_all GTest::gtest_main)
     target_compile_definitions(cdem_physics_tests PRIVATE CDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_test(NAME physics COMMAND cdem_physics_tests)
-    set_tests_properties(physics PROPERTIES LABELS physics TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=2")
+    # COST: started first, also from a clean tree with no timings yet (ctest would otherwise start it
+    # last, after the unit tests, and leave the other core idle for its minutes).
+    set_tests_properties(physics PROPERTIES LABELS physics TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=2" COST 10000)
   endif()
 endif()
 
