@@ -49,14 +49,15 @@ void LawPhase(benchmark::State& state) {
   Workload w = make_workload(static_cast<int>(state.range(0)));
   long pass = 0;
   LawEvents events;
+  ActionBlock out;  // the actions of one block, as the law phase keeps them
   for (auto _ : state) {
     if (++pass % 256 == 0) reverse_motion(w);
     if constexpr (blocks) {
       for (std::size_t j = 0; j < link_blocks(w.links.size()); ++j)
-        evaluate_law_block<CohesiveMtlModel>(w.links, j, w.particles, w.settings, w.dt, events);
+        evaluate_law_block<CohesiveMtlModel>(w.links, j, w.particles, w.settings, w.dt, events, out);
     } else {
       for (std::size_t k = 0; k < w.links.size(); ++k)
-        evaluate_scalar_law<CohesiveMtlModel>(w.links, k, w.particles, w.settings, w.dt, events);
+        evaluate_scalar_law<CohesiveMtlModel>(w.links, k, w.particles, w.settings, w.dt, events, out);
     }
     benchmark::ClobberMemory();
   }

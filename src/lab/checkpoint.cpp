@@ -18,7 +18,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 4;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 5;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 
@@ -57,17 +57,11 @@ void fields(Ar& ar, T& l) {
   ar(constants, values, flags);
 }
 
-template <class Ar, Is<Vec3Blocks> T>
-void fields(Ar& ar, T& v) {
-  auto& [data] = v;
-  ar(data);
-}
-
 template <class Ar, Is<InteractionList> T>
 void fields(Ar& ar, T& list) {
   // The model's records as rows (whose flags Simulation::restore checks against the model).
-  auto& [layout, a, b, constant_blocks, history_values, history_flags, force_b, torque_a, torque_b] = list;
-  ar(layout, a, b, constant_blocks, history_values, history_flags, force_b, torque_a, torque_b);
+  auto& [layout, a, b, constant_blocks, history_values, history_flags] = list;
+  ar(layout, a, b, constant_blocks, history_values, history_flags);
 }
 
 template <class Ar, Is<VelocityGroup> T>

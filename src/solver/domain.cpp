@@ -11,9 +11,9 @@
 namespace cdem {
 namespace {
 
-// One interaction as doubles: a, b, its constant, value and flag rows, its actions (indices and
-// flags are small integers: exact in a double).
-std::size_t record_size(const InteractionLayout& l) { return 2 + l.constants + l.values + l.flags + 9; }
+// One interaction as doubles: a, b, its constant, value and flag rows (indices and flags are small
+// integers: exact in a double).
+std::size_t record_size(const InteractionLayout& l) { return 2 + l.constants + l.values + l.flags; }
 
 template <class T>
 T row_entry(const std::vector<T>& rows, std::size_t n_rows, std::size_t r, std::size_t k) {
@@ -31,10 +31,6 @@ void pack_record(const InteractionList& list, std::size_t k, std::vector<double>
   for (std::size_t r = 0; r < l.constants; ++r) out.push_back(row_entry(list.constant_blocks, l.constants, r, k));
   for (std::size_t r = 0; r < l.values; ++r) out.push_back(row_entry(list.history_values, l.values, r, k));
   for (std::size_t r = 0; r < l.flags; ++r) out.push_back(row_entry(list.history_flags, l.flags, r, k));
-  for (const Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) {
-    const Vec3 x = (*v)[k];
-    out.insert(out.end(), {x.x, x.y, x.z});
-  }
 }
 
 void unpack_record(const double* x, InteractionList& list) {
@@ -45,18 +41,6 @@ void unpack_record(const double* x, InteractionList& list) {
   for (std::size_t r = 0; r < l.constants; ++r) row_entry(list.constant_blocks, l.constants, r, k) = *x++;
   for (std::size_t r = 0; r < l.values; ++r) row_entry(list.history_values, l.values, r, k) = *x++;
   for (std::size_t r = 0; r < l.flags; ++r) row_entry(list.history_flags, l.flags, r, k) = static_cast<std::uint8_t>(*x++);
-  for (Vec3Blocks* v : {&list.force_b, &list.torque_a, &list.torque_b}) {
-    v->set(k, {x[0], x[1], x[2]});
-    x += 3;
-  }
-}
-
-void copy_with_actions(const InteractionList& from, std::size_t k, InteractionList& to) {
-  to.append(from, k);
-  const std::size_t j = to.size() - 1;
-  to.force_b.set(j, from.force_b[k]);
-  to.torque_a.set(j, from.torque_a[k]);
-  to.torque_b.set(j, from.torque_b[k]);
 }
 
 }  // namespace
@@ -155,7 +139,7 @@ InteractionList Domain::merge_local(const InteractionList& held, const Interacti
   const auto keep = [&](const InteractionList& from, std::size_t k) {
     const bool touches = owns(from.a[k]) || owns(from.b[k]);
     const bool repeated = out.size() > 0 && out.a.back() == from.a[k] && out.b.back() == from.b[k];
-    if (touches && !repeated) copy_with_actions(from, k, out);
+    if (touches && !repeated) out.append(from, k);
   };
   std::size_t h = 0, q = 0;
   while (h < held.size() || q < order.size()) {
@@ -178,7 +162,7 @@ InteractionList Domain::local_part(InteractionList list) const {
   InteractionList out(list.layout);
   out.reserve(held);
   for (std::size_t k = 0; k < list.size(); ++k)
-    if (owns(list.a[k]) || owns(list.b[k])) copy_with_actions(list, k, out);
+    if (owns(list.a[k]) || owns(list.b[k])) out.append(list, k);
   return out;
 }
 

@@ -49,7 +49,7 @@ class Domain {
   // The q-th owned particle (q < owned_count): q itself on one rank.
   std::size_t owned_particle(std::size_t q) const { return distributed() ? owned_[q] : q; }
 
-  // The interactions of `list` that touch an owned particle, in their order (actions kept); the
+  // The interactions of `list` that touch an owned particle, in their order; the
   // list itself, uncopied, when it holds no other (a caller that built only this rank's links).
   InteractionList local_part(InteractionList list) const;
   // 1 for each interaction this rank counts (it owns its first particle).
@@ -71,6 +71,7 @@ class Domain {
   // as ghosts, and takes the ghosts' from their owners. Collective.
   void exchange_ghosts(Particles& p) const;
   std::size_t ghost_count() const { return ghost_count_; }
+  const std::vector<std::vector<std::uint32_t>>& ghosts_by_owner() const { return receive_; }
   std::size_t ghost_bytes_per_step() const { return 9 * sizeof(double) * (ghost_count_ + sent_count_); }
 
   // Every particle's state current on every rank (position, velocities, rotation, force, torque),

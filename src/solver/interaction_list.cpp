@@ -10,9 +10,6 @@ void InteractionList::clear() {
   constant_blocks.clear();
   history_values.clear();
   history_flags.clear();
-  force_b.data.clear();
-  torque_a.data.clear();
-  torque_b.data.clear();
 }
 
 void InteractionList::use_layout(const InteractionLayout& l) {
@@ -32,7 +29,6 @@ void InteractionList::add_pair(std::uint32_t ia, std::uint32_t ib) {
   constant_blocks.resize(blocks * layout.constants * kLanes, 0.0);
   history_values.resize(blocks * layout.values * kLanes, 0.0);
   history_flags.resize(blocks * layout.flags * kLanes, 0);
-  for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->resize(a.size());
 }
 
 void InteractionList::reserve(std::size_t m) {
@@ -42,7 +38,6 @@ void InteractionList::reserve(std::size_t m) {
   constant_blocks.reserve(blocks * layout.constants * kLanes);
   history_values.reserve(blocks * layout.values * kLanes);
   history_flags.reserve(blocks * layout.flags * kLanes);
-  for (Vec3Blocks* v : {&force_b, &torque_a, &torque_b}) v->data.reserve(blocks * 3 * kLanes);
 }
 
 void InteractionList::append(const InteractionList& from, std::size_t k) {
@@ -58,25 +53,9 @@ void InteractionList::append(const InteractionList& from, std::size_t k) {
   copy_rows(from.history_flags, history_flags, layout.flags, k, to);
 }
 
-BlockRows InteractionList::rows(std::size_t j) {
+BlockRows InteractionList::rows(std::size_t j, ActionBlock& out) {
   return {constant_blocks.data() + j * layout.constants * kLanes, history_values.data() + j * layout.values * kLanes,
-          history_flags.data() + j * layout.flags * kLanes, force_b.data.data() + 3 * kLanes * j,
-          torque_a.data.data() + 3 * kLanes * j, torque_b.data.data() + 3 * kLanes * j};
-}
-
-void Adjacency::build(std::size_t n_particles, const InteractionList& list) {
-  offset.assign(n_particles + 1, 0);
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    ++offset[list.a[k] + 1];
-    ++offset[list.b[k] + 1];
-  }
-  for (std::size_t i = 0; i < n_particles; ++i) offset[i + 1] += offset[i];
-  entry.assign(offset.back(), 0);
-  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-  for (std::size_t k = 0; k < list.size(); ++k) {  // increasing k: a fixed gathering order
-    entry[fill[list.a[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k));
-    entry[fill[list.b[k]]++] = static_cast<std::uint32_t>(2 * Vec3Blocks::slot(k) + 1);
-  }
+          history_flags.data() + j * layout.flags * kLanes, out.force_b, out.torque_a, out.torque_b};
 }
 
 }  // namespace cdem

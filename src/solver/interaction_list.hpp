@@ -1,9 +1,8 @@
-// Interactions as parallel arrays: the pair, its constants, its history and the actions of the
-// last evaluation, the last three in blocks of kLanes interactions (laws/model_fields.hpp) for the
-// law lanes (docs/performance.md). The list knows the sizes of a model's records (its layout), not
-// their meaning: the typed accessors take the model as a template argument. Each interaction
-// writes only its own slots, so the laws can run in parallel; the particles then gather their
-// slots in a fixed order (Adjacency), which makes the sums bitwise independent of the thread count.
+// Interactions as parallel arrays: the pair, its constants and its history, the last two in blocks
+// of kLanes interactions (laws/model_fields.hpp) for the law lanes (docs/performance.md). The list
+// knows the sizes of a model's records (its layout), not their meaning: the typed accessors take the
+// model as a template argument. The actions of an evaluation are not kept: they are added to the
+// particles' sums as they come (solver/law_sweep.hpp), which keeps 80 bytes a link out of memory.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -32,29 +31,26 @@ constexpr InteractionLayout layout_of() {
   return {c.values, h.values, h.flags};
 }
 
-// One Vec3 per interaction, blocked: interaction k's x at data[slot(k)], its y kLanes further,
-// its z 2 kLanes further, so that the law lanes store a component of a block with one vector
-// store. The last block is padded with zeros.
-struct Vec3Blocks {
-  std::vector<double> data;
+// The actions of one block of kLanes interactions in one evaluation: each Vec3 as three rows of
+// kLanes (x, y, z), lane i for the block's interaction i, so that the law lanes store a component
+// with one vector store. Scratch of the law phase, never part of the state.
+struct ActionBlock {
+  double force_b[3 * kLanes];   // F on b (on a: -F), N
+  double torque_a[3 * kLanes];  // N.m
+  double torque_b[3 * kLanes];
 
-  static constexpr std::size_t slot(std::size_t k) { return k / kLanes * 3 * kLanes + k % kLanes; }
-  static constexpr std::size_t interaction(std::size_t slot) {  // the inverse of slot
-    return slot / (3 * kLanes) * kLanes + slot % kLanes;
+  static Vec3 at(const double* rows, int lane) { return {rows[lane], rows[kLanes + lane], rows[2 * kLanes + lane]}; }
+  static void set(double* rows, int lane, const Vec3& v) {
+    rows[lane] = v.x;
+    rows[kLanes + lane] = v.y;
+    rows[2 * kLanes + lane] = v.z;
   }
-  static Vec3 at_slot(const double* data, std::size_t slot) {
-    const double* const x = data + slot;
-    return {x[0], x[kLanes], x[2 * kLanes]};
+  Vec3 force(int lane) const { return at(force_b, lane); }
+  void set(int lane, const Vec3& f, const Vec3& ta, const Vec3& tb) {
+    set(force_b, lane, f);
+    set(torque_a, lane, ta);
+    set(torque_b, lane, tb);
   }
-  Vec3 operator[](std::size_t k) const { return at_slot(data.data(), slot(k)); }
-  void set(std::size_t k, const Vec3& v) {
-    double* const x = data.data() + slot(k);
-    x[0] = v.x;
-    x[kLanes] = v.y;
-    x[2 * kLanes] = v.z;
-  }
-  void resize(std::size_t m) { data.resize(link_blocks(m) * 3 * kLanes, 0.0); }
-  std::size_t blocks() const { return data.size() / (3 * kLanes); }
 };
 
 struct InteractionList {
@@ -65,7 +61,6 @@ struct InteractionList {
   std::vector<double> constant_blocks;
   std::vector<double> history_values;
   std::vector<std::uint8_t> history_flags;
-  Vec3Blocks force_b, torque_a, torque_b;  // actions of the last evaluation
 
   InteractionList() = default;
   explicit InteractionList(const InteractionLayout& l) : layout(l) {}
@@ -75,15 +70,16 @@ struct InteractionList {
   // The state of interaction k (its history's first flag; 0: the pair does not interact).
   std::uint8_t state(std::size_t k) const { return history_flags[flag_index(k)]; }
   std::uint8_t& state(std::size_t k) { return history_flags[flag_index(k)]; }
-  BlockRows rows(std::size_t j);
+  // Block j's rows, its actions to `out`.
+  BlockRows rows(std::size_t j, ActionBlock& out);
   template <class Model>
-  BlockRows rows(std::size_t j);  // the same, with Model's layout known to the compiler
+  BlockRows rows(std::size_t j, ActionBlock& out);  // the same, with Model's layout known to the compiler
 
-  // A new interaction at the end, its constants and history zero, and its actions.
+  // A new interaction at the end, its constants and history zero.
   void add_pair(std::uint32_t ia, std::uint32_t ib);
   void reserve(std::size_t m);  // room for m interactions
   // Interaction k of `from` (a list of the same layout) at the end: its constants and history
-  // copied, its actions zero.
+  // copied.
   void append(const InteractionList& from, std::size_t k);
 
   template <class Model>
@@ -147,20 +143,10 @@ void InteractionList::set_history(std::size_t k, const typename Model::History& 
 }
 
 template <class Model>
-BlockRows InteractionList::rows(std::size_t j) {
+BlockRows InteractionList::rows(std::size_t j, ActionBlock& out) {
   constexpr InteractionLayout L = layout_of<Model>();
   return {constant_blocks.data() + j * L.constants * kLanes, history_values.data() + j * L.values * kLanes,
-          history_flags.data() + j * L.flags * kLanes,   force_b.data.data() + 3 * kLanes * j,
-          torque_a.data.data() + 3 * kLanes * j,         torque_b.data.data() + 3 * kLanes * j};
+          history_flags.data() + j * L.flags * kLanes, out.force_b, out.torque_a, out.torque_b};
 }
-
-// For each particle, the interactions it takes part in, in increasing interaction order.
-// entry = 2 Vec3Blocks::slot(k) + side, side 0: the particle is a of interaction k, 1: it is b
-// (the slot, not k, so that the gathering finds the actions without the arithmetic of slot).
-struct Adjacency {
-  std::vector<std::uint32_t> offset;  // size n + 1
-  std::vector<std::uint32_t> entry;
-  void build(std::size_t n_particles, const InteractionList& list);
-};
 
 }  // namespace cdem

@@ -41,21 +41,11 @@ class ModelAdapter final : public InteractionModel {
       if (links.state(k) == 0) links.set_history<M>(k, M::link_history());
   }
 
-  LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads, long min_parallel,
+  LawEvents evaluate(InteractionList& list, const Particles& p, double dt, LawSweep& sweep, ParticleSums sums,
                      const std::uint8_t* counted) const override {
-    const long m = static_cast<long>(list.size());
-    const long blocks = static_cast<long>(link_blocks(list.size()));
-    std::uint64_t tensile = 0, shear = 0, created = 0;
-#pragma omp parallel for schedule(static) reduction(+ : tensile, shear, created) if (m > min_parallel) \
-    num_threads(threads)
-    for (long j = 0; j < blocks; ++j) {
-      LawEvents events;
-      evaluate_law_block<M>(list, static_cast<std::size_t>(j), p, settings_, dt, events, counted);
-      tensile += events.tensile;
-      shear += events.shear;
-      created += events.created;
-    }
-    return {tensile, shear, created};
+    return sweep.run(list, sums, [&](std::size_t j, ActionBlock& out, LawEvents& events) {
+      evaluate_law_block<M>(list, j, p, settings_, dt, events, out, counted);
+    });
   }
 
   PairStiffness stiffness(const InteractionList& list, std::size_t k) const override {

@@ -12,6 +12,7 @@
 #include "laws/pair.hpp"
 #include "solver/interaction_list.hpp"
 #include "solver/law_blocks.hpp"
+#include "solver/law_sweep.hpp"
 #include "solver/particles.hpp"
 
 namespace cdem {
@@ -35,10 +36,10 @@ class InteractionModel {
   // linked whatever history they were given).
   virtual void start_links(InteractionList& links) const = 0;
 
-  // Every interaction of `list` over one step, in blocks; `threads` OpenMP threads when the list
-  // holds more than min_parallel interactions. The result is the same for any thread count.
+  // Every interaction of `list` over one step, in blocks, over the sweep's threads (planned for
+  // this list), each one's actions added to `sums`: the same bits for any thread count.
   // counted: the weight of each interaction's events (null: all 1).
-  virtual LawEvents evaluate(InteractionList& list, const Particles& p, double dt, int threads, long min_parallel,
+  virtual LawEvents evaluate(InteractionList& list, const Particles& p, double dt, LawSweep& sweep, ParticleSums sums,
                              const std::uint8_t* counted = nullptr) const = 0;
 
   virtual PairStiffness stiffness(const InteractionList& list, std::size_t k) const = 0;

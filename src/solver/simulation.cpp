@@ -20,15 +20,48 @@
 namespace cdem {
 namespace {
 
-
-// The link partners of each particle, for excluding linked pairs from the contact candidates.
-bool linked(const Adjacency& adj, const InteractionList& links, std::uint32_t i, std::uint32_t j) {
-  for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-    const std::size_t k = Vec3Blocks::interaction(adj.entry[e] >> 1);
-    if (links.a[k] == j || links.b[k] == j) return true;
-  }
-  return false;
+bool sorted_by_pair(const InteractionList& list) {
+  for (std::size_t k = 1; k < list.size(); ++k)
+    if (list.a[k - 1] > list.a[k] || (list.a[k - 1] == list.a[k] && list.b[k - 1] >= list.b[k])) return false;
+  return true;
 }
+
+// Whether two particles are linked, for keeping linked pairs out of the contact candidates. Links
+// in (a, b) order with a < b, as the assembly and the ranks keep them, are searched among those of
+// their first particle (4 bytes a particle); any other list is indexed by both ends.
+class LinkLookup {
+ public:
+  LinkLookup(const InteractionList& links, std::size_t n) : links_(links) {
+    ordered_ = sorted_by_pair(links);
+    for (std::size_t k = 0; k < links.size() && ordered_; ++k) ordered_ = links.a[k] < links.b[k];
+    offset_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      ++offset_[links.a[k] + 1];
+      if (!ordered_) ++offset_[links.b[k] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+    if (ordered_) return;
+    entry_.resize(offset_.back());
+    std::vector<std::uint32_t> fill(offset_.begin(), offset_.end() - 1);
+    for (std::uint32_t k = 0; k < links.size(); ++k)
+      for (std::uint32_t i : {links.a[k], links.b[k]}) entry_[fill[i]++] = k;
+  }
+  bool operator()(std::uint32_t i, std::uint32_t j) const {
+    if (ordered_) {
+      const std::uint32_t lo = std::min(i, j), hi = std::max(i, j);
+      const auto first = links_.b.begin() + offset_[lo], last = links_.b.begin() + offset_[lo + 1];
+      return std::binary_search(first, last, hi);
+    }
+    for (std::uint32_t e = offset_[i]; e < offset_[i + 1]; ++e)
+      if (links_.a[entry_[e]] == j || links_.b[entry_[e]] == j) return true;
+    return false;
+  }
+
+ private:
+  const InteractionList& links_;
+  bool ordered_ = true;
+  std::vector<std::uint32_t> offset_, entry_;
+};
 
 // Why a snapshot cannot be restored into a simulation of n particles ("" when it can): every
 // array the step indexes must have the lengths the step assumes.
@@ -51,8 +84,7 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
     const InteractionLayout& l = list->layout;
     if (list->constant_blocks.size() != blocks * l.constants * kLanes ||
         list->history_values.size() != blocks * l.values * kLanes ||
-        list->history_flags.size() != blocks * l.flags * kLanes || list->force_b.blocks() != blocks ||
-        list->torque_a.blocks() != blocks || list->torque_b.blocks() != blocks)
+        list->history_flags.size() != blocks * l.flags * kLanes)
       return "its interaction blocks do not fit its list";
     if (const std::string why = model.misfit(*list); !why.empty()) return why;
     for (std::size_t k = 0; k < m; ++k)
@@ -61,12 +93,6 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
   if (detect_contacts && s.position_at_build.size() != n)
     return "it has no Verlet list positions (taken with contact detection off)";
   return "";
-}
-
-bool sorted_by_pair(const InteractionList& list) {
-  for (std::size_t k = 1; k < list.size(); ++k)
-    if (list.a[k - 1] > list.a[k] || (list.a[k - 1] == list.a[k] && list.b[k - 1] >= list.b[k])) return false;
-  return true;
 }
 
 void add_events(LawEvents& total, const LawEvents& e) {
@@ -152,12 +178,11 @@ void Simulation::lend_snapshot(const std::function<void(const SimulationSnapshot
   use(s);
 }
 
-// The lists just set: what this rank counts, the gathering order, the ghosts they need.
+// The lists just set: what this rank counts, how the threads share them, the ghosts they need.
 void Simulation::adopt_lists() {
   link_counted_ = domain_.counted(links_);
   candidate_counted_ = domain_.counted(candidates_);
-  link_adjacency_.build(particles_.size(), links_);  // in interaction order, as the step built them
-  candidate_adjacency_.build(particles_.size(), candidates_);
+  plan_sweeps();
   const InteractionList* lists[] = {&links_, &candidates_};
   domain_.plan_ghosts(particles_.size(), lists, 2);
   domain_.exchange_ghosts(particles_);
@@ -266,15 +291,15 @@ std::vector<SpherePair> Simulation::candidate_pairs() const {
 
 void Simulation::rebuild_candidates() {
   domain_.gather_positions(particles_);  // the search looks at every particle near the part
-  if (domain_.migrate(particles_, links_, candidates_) > 0)
-    link_adjacency_.build(particles_.size(), links_);  // linked() below reads the new links
+  domain_.migrate(particles_, links_, candidates_);
   const auto pairs = candidate_pairs();
+  const LinkLookup linked(links_, particles_.size());
   InteractionList next(model_->layout());
   next.reserve(static_cast<std::size_t>(std::count_if(  // exactly: most pairs within the skin are links
-      pairs.begin(), pairs.end(), [&](const SpherePair& p) { return !linked(link_adjacency_, links_, p.a, p.b); })));
+      pairs.begin(), pairs.end(), [&](const SpherePair& p) { return !linked(p.a, p.b); })));
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
   for (const SpherePair& p : pairs) {
-    if (linked(link_adjacency_, links_, p.a, p.b)) continue;
+    if (linked(p.a, p.b)) continue;
     while (old < candidates_.size() &&
            (candidates_.a[old] < p.a || (candidates_.a[old] == p.a && candidates_.b[old] < p.b)))
       ++old;
@@ -290,35 +315,32 @@ void Simulation::rebuild_candidates() {
     adopt_lists();  // new ghosts, and their velocities
   } else {
     candidate_counted_.assign(candidates_.size(), 1);
-    candidate_adjacency_.build(particles_.size(), candidates_);
+    plan_sweeps(false);
   }
 }
 
-void Simulation::gather() {
+int Simulation::law_ranges(const InteractionList& list) const {
+  return static_cast<long>(list.size()) > options_.min_parallel_items ? governor_.threads() : 1;
+}
+
+void Simulation::plan_sweeps(bool links_too) {
+  if (links_too) link_sweep_.plan(links_, particles_.size(), law_ranges(links_));
+  candidate_sweep_.plan(candidates_, particles_.size(), law_ranges(candidates_));
+}
+
+void Simulation::zero_sums() {
   const long n = static_cast<long>(domain_.owned_count(particles_.size()));
-  const InteractionList* lists[] = {&links_, &candidates_};
-  const Adjacency* adjs[] = {&link_adjacency_, &candidate_adjacency_};
 #pragma omp parallel for schedule(static) if (n > options_.min_parallel_items) num_threads(governor_.threads())
   for (long q = 0; q < n; ++q) {
     const std::size_t i = domain_.owned_particle(static_cast<std::size_t>(q));
-    Vec3 f, t;
-    for (int l = 0; l < 2; ++l) {
-      const InteractionList& list = *lists[l];
-      const Adjacency& adj = *adjs[l];
-      // The side is data, not a branch: a particle's sides follow no pattern, and a mispredicted
-      // branch per entry cost more than the sums (gather 0.61 -> 0.52 s in the bench). f + (-1) x
-      // is bitwise f - x.
-      const double* const torque_of_side[2] = {list.torque_a.data.data(), list.torque_b.data.data()};
-      constexpr double sign_of_side[2] = {-1.0, 1.0};
-      for (std::uint32_t e = adj.offset[i]; e < adj.offset[i + 1]; ++e) {
-        const std::uint32_t entry = adj.entry[e], slot = entry >> 1, side = entry & 1u;
-        f += sign_of_side[side] * Vec3Blocks::at_slot(list.force_b.data.data(), slot);
-        t += Vec3Blocks::at_slot(torque_of_side[side], slot);
-      }
-    }
-    particles_.force[i] = f;
-    particles_.torque[i] = t;
+    particles_.force[i] = {};
+    particles_.torque[i] = {};
   }
+  for (const auto& ghosts : domain_.ghosts_by_owner())  // summed too, then overwritten by their owners'
+    for (std::uint32_t i : ghosts) {
+      particles_.force[i] = {};
+      particles_.torque[i] = {};
+    }
 }
 
 void Simulation::step() {
@@ -330,15 +352,22 @@ void Simulation::step() {
   times_.detection += seconds_since(t0);
 
   t0 = Clock::now();
-  LawEvents events = model_->evaluate(links_, particles_, dt_previous_, governor_.threads(), options_.min_parallel_items,
+  zero_sums();
+  if (link_sweep_.requested_ranges() != law_ranges(links_) ||
+      candidate_sweep_.requested_ranges() != law_ranges(candidates_))
+    plan_sweeps();  // the governor changed the thread count
+  times_.gather += seconds_since(t0);
+
+  t0 = Clock::now();
+  const ParticleSums sums{particles_.force.data(), particles_.torque.data()};
+  LawEvents events = model_->evaluate(links_, particles_, dt_previous_, link_sweep_, sums,
                                       shared ? link_counted_.data() : nullptr);
   if (options_.detect_contacts)
-    add_events(events, model_->evaluate(candidates_, particles_, dt_previous_, governor_.threads(),
-                                        options_.min_parallel_items, shared ? candidate_counted_.data() : nullptr));
+    add_events(events, model_->evaluate(candidates_, particles_, dt_previous_, candidate_sweep_, sums,
+                                        shared ? candidate_counted_.data() : nullptr));
   times_.laws += seconds_since(t0);
 
   t0 = Clock::now();
-  gather();
   if (energy_requested_) measure_energy();
   times_.gather += seconds_since(t0);
 
@@ -390,15 +419,18 @@ void Simulation::agree_on_step(StepMotion& motion, LawEvents& events) {
   domain_.exchange_ghosts(particles_);
 }
 
-// Where a NaN first shows (the error path only: a serial scan): the first interaction whose force
-// is not finite, else the first particle.
+// Where a NaN first shows (the error path only: a serial scan): the first interaction whose
+// history it reached (a law that met it keeps it there: the actions themselves are not stored),
+// else the first particle.
 std::string Simulation::first_non_finite() const {
-  for (const InteractionList* list : {&links_, &candidates_})
+  for (const InteractionList* list : {&links_, &candidates_}) {
+    const std::size_t rows = list->layout.values;
     for (std::size_t k = 0; k < list->size(); ++k)
-      if (!std::isfinite(norm(list->force_b[k])) || !std::isfinite(norm(list->torque_a[k])) ||
-          !std::isfinite(norm(list->torque_b[k])))
-        return fmt::format(" in the {} between particles {} and {}", list == &links_ ? "link" : "contact", list->a[k],
-                           list->b[k]);
+      for (std::size_t r = 0; r < rows; ++r)
+        if (!std::isfinite(list->history_values[(k / kLanes * rows + r) * kLanes + k % kLanes]))
+          return fmt::format(" in the {} between particles {} and {}", list == &links_ ? "link" : "contact",
+                             list->a[k], list->b[k]);
+  }
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (!std::isfinite(norm(particles_.position[i])) || !std::isfinite(norm(particles_.velocity[i])) ||
         !std::isfinite(norm(particles_.angular_velocity[i])))

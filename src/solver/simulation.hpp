@@ -149,13 +149,15 @@ class Simulation {
   void rebuild_candidates();
   void adopt_lists();
   void agree_on_step(StepMotion& motion, LawEvents& events);
-  void gather();
+  int law_ranges(const InteractionList& list) const;  // the law phase's threads for `list`
+  void plan_sweeps(bool links_too = true);  // for the lists and the thread count of now
+  void zero_sums();    // the owned particles' and the ghosts' forces and torques
   void measure_energy();
 
   Particles particles_;
   InteractionList links_, candidates_;
   std::vector<std::uint8_t> link_counted_, candidate_counted_;  // 1: this rank counts it
-  Adjacency link_adjacency_, candidate_adjacency_;
+  LawSweep link_sweep_, candidate_sweep_;  // how the law phase's threads share each list
   Domain domain_;
   std::vector<std::uint32_t> shared_;
   bool rebuild_due_ = false;  // several ranks: the last step's verdict of verlet_needs_rebuild()

@@ -14,7 +14,7 @@ set(CDEM_FUZZ_SANITIZERS address,undefined)
 set(CDEM_FUZZ_SOURCES
   src/input/yaml_schema.cpp src/input/material_section.cpp src/input/case_loader.cpp src/input/law_loader.cpp
   src/io/packing_csv.cpp src/io/binary_archive.cpp src/io/atomic_file.cpp src/lab/checkpoint.cpp
-  src/solver/simulation.cpp src/solver/integrator.cpp src/solver/interaction_list.cpp src/solver/interaction_model.cpp src/laws/cohesive_mtl_lanes.cpp
+  src/solver/simulation.cpp src/solver/integrator.cpp src/solver/interaction_list.cpp src/solver/law_sweep.cpp src/solver/interaction_model.cpp src/laws/cohesive_mtl_lanes.cpp
   src/solver/particles.cpp src/solver/thread_governor.cpp src/solver/time_step.cpp src/laws/interaction.cpp src/laws/stiffness.cpp
   src/solver/domain.cpp src/solver/bisection.cpp src/core/exact_sum.cpp
   src/core/floating_point.cpp src/core/pair_search.cpp src/core/read_file.cpp)

@@ -92,12 +92,14 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
   LawEvents lane_events, scalar_events;
   std::size_t left = 0, yielding = 0, damaged_after = 0;
   for (std::size_t j = 0; j < link_blocks(start.list.size()); ++j) {
-    const unsigned to_scalar = CohesiveMtlModel::evaluate_lanes(block_pairs(lanes.list, j, lanes.particles, kDt), lanes.list.rows(j), s);
+    ActionBlock lane_out, scalar_out;
+    const unsigned to_scalar =
+        CohesiveMtlModel::evaluate_lanes(block_pairs(lanes.list, j, lanes.particles, kDt), lanes.list.rows(j, lane_out), s);
     for (int i = 0; i < kLanes; ++i) {
       const std::size_t k = j * kLanes + i;
       const InteractionState before = start.list.history<CohesiveMtlModel>(k).state;
       LawEvents events;
-      evaluate_scalar_law<CohesiveMtlModel>(scalar.list, k, scalar.particles, s, kDt, events);
+      evaluate_scalar_law<CohesiveMtlModel>(scalar.list, k, scalar.particles, s, kDt, events, scalar_out);
       scalar_events.tensile += events.tensile;
       scalar_events.shear += events.shear;
       // The lanes leave exactly the other states and the links failing now to the scalar law.
@@ -105,7 +107,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_EQ((to_scalar >> i & 1u) != 0, !cohesive || events.tensile + events.shear > 0) << "link " << k;
       if (to_scalar >> i & 1u) {
         ++left;
-        evaluate_scalar_law<CohesiveMtlModel>(lanes.list, k, lanes.particles, s, kDt, lane_events);
+        evaluate_scalar_law<CohesiveMtlModel>(lanes.list, k, lanes.particles, s, kDt, lane_events, lane_out);
       }
       const InteractionHistory x = lanes.list.history<CohesiveMtlModel>(k), y = scalar.list.history<CohesiveMtlModel>(k);
       const std::string at = " of link " + std::to_string(k);
@@ -116,9 +118,9 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(x.rolling_angle, y.rolling_angle, "rolling angle" + at));
       EXPECT_TRUE(same(x.plastic_rolling_angle, y.plastic_rolling_angle, "plastic rolling angle" + at));
       EXPECT_TRUE(same(x.max_opening, y.max_opening, "max opening" + at));
-      EXPECT_TRUE(same(lanes.list.force_b[k], scalar.list.force_b[k], "force" + at));
-      EXPECT_TRUE(same(lanes.list.torque_a[k], scalar.list.torque_a[k], "torque on a" + at));
-      EXPECT_TRUE(same(lanes.list.torque_b[k], scalar.list.torque_b[k], "torque on b" + at));
+      EXPECT_TRUE(same(lane_out.force(i), scalar_out.force(i), "force" + at));
+      EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_a, i), ActionBlock::at(scalar_out.torque_a, i), "torque on a" + at));
+      EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_b, i), ActionBlock::at(scalar_out.torque_b, i), "torque on b" + at));
       const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k);  // |Mr| = Mplas after a yield
       const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
@@ -146,8 +148,9 @@ TEST(LawBlocks, HoldingLinksStayInTheLanes) {
     links.particles.position[2 * k + 1] = xa + links.list.constants<CohesiveMtlModel>(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
+  ActionBlock out;
   for (std::size_t j = 0; j < link_blocks(links.list.size()); ++j)
-    EXPECT_EQ(CohesiveMtlModel::evaluate_lanes(block_pairs(links.list, j, links.particles, kDt), links.list.rows(j), s), 0u) << "block " << j;
+    EXPECT_EQ(CohesiveMtlModel::evaluate_lanes(block_pairs(links.list, j, links.particles, kDt), links.list.rows(j, out), s), 0u) << "block " << j;
 }
 
 }  // namespace

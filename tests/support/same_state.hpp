@@ -53,9 +53,6 @@ inline std::string state_difference(const SimulationSnapshot& x, const Simulatio
     check(n + ".b", same_bits(l.b, m.b));
     check(n + ".constants", same_bits(l.constant_blocks, m.constant_blocks));
     check(n + ".history", same_bits(l.history_values, m.history_values) && same_bits(l.history_flags, m.history_flags));
-    check(n + ".force_b", same_bits(l.force_b.data, m.force_b.data));
-    check(n + ".torque_a", same_bits(l.torque_a.data, m.torque_a.data));
-    check(n + ".torque_b", same_bits(l.torque_b.data, m.torque_b.data));
   };
   check_list("links", x.links, y.links);
   check_list("candidates", x.candidates, y.candidates);

@@ -1,0 +1,103 @@
+// How the threads of the law phase share one interaction list and add each interaction's actions
+// to the particles' sums as they come, with no actions stored per interaction (docs/design.md
+// "Sums"). A particle's force and torque are the sums of its interactions' actions in list order,
+// added one at a time onto what the sums held: the bits of the one-thread pass, whatever the
+// thread count.
+//
+// The list is cut into `ranges` runs of whole blocks, one thread each. A particle all of whose
+// interactions lie in one range is interior to it: that range's thread adds its actions as it
+// evaluates them. A block that touches a boundary particle (one whose interactions lie in several
+// ranges) is evaluated first, before any range starts adding, and its actions are held: its range
+// adds them to its interior particles at their place in the order, and the boundary particles then
+// sum theirs from the held blocks, in list order. With particles numbered along space, as the
+// packing numbers them, only the blocks near a cut are held.
+#pragma once
+#include <omp.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "solver/interaction_list.hpp"
+#include "solver/law_blocks.hpp"
+
+namespace cdem {
+
+// Where the law phase adds the actions: one force and one torque per particle.
+struct ParticleSums {
+  Vec3* force;
+  Vec3* torque;
+};
+
+class LawSweep {
+ public:
+  // The plan for `list`, whose particles are below n_particles, over `ranges` threads (at most one
+  // a block). Planned again whenever the list or the thread count changes.
+  void plan(const InteractionList& list, std::size_t n_particles, int ranges);
+  int ranges() const { return ranges_; }
+  int requested_ranges() const { return requested_; }  // the `ranges` planned for (ranges() is at most the blocks)
+  std::size_t planned_size() const { return size_; }
+  std::size_t held_blocks() const { return held_block_.size(); }
+  std::size_t boundary_particles() const { return boundary_.size(); }
+
+  // Every block of `list` through evaluate_block(j, ActionBlock& out, LawEvents& events), which
+  // updates block j's histories and writes its actions to out; the actions added to `sums`. The
+  // events of all blocks summed.
+  template <class EvaluateBlock>
+  LawEvents run(const InteractionList& list, ParticleSums sums, EvaluateBlock&& evaluate_block);
+
+ private:
+  // The actions of block j (its lanes within the list) onto both ends' sums.
+  void add_block(const InteractionList& list, std::size_t j, const ActionBlock& out, ParticleSums sums) const;
+  // Held block h onto the ends interior to its range.
+  void add_held(const InteractionList& list, std::size_t h, ParticleSums sums) const;
+  // Boundary particle q's held actions, in list order.
+  void add_boundary(std::size_t q, ParticleSums sums) const;
+
+  int ranges_ = 1, requested_ = 1;
+  std::size_t size_ = 0;                    // the list's size when planned
+  std::vector<std::size_t> block_begin_;    // range r: blocks [block_begin_[r], block_begin_[r + 1])
+  std::vector<std::uint32_t> held_block_;   // ascending
+  std::vector<std::size_t> held_begin_;     // range r: held blocks [held_begin_[r], held_begin_[r + 1])
+  std::vector<std::uint8_t> interior_ends_; // held lane h kLanes + i: bit 0 a, bit 1 b interior
+  std::vector<std::uint32_t> boundary_;     // ascending
+  std::vector<std::uint32_t> boundary_offset_, boundary_entry_;  // entry: (h kLanes + lane) 2 + side
+  std::vector<ActionBlock> held_;           // scratch: the held blocks' actions of this evaluation
+};
+
+template <class EvaluateBlock>
+LawEvents LawSweep::run(const InteractionList& list, ParticleSums sums, EvaluateBlock&& evaluate_block) {
+  if (list.size() != size_) throw std::logic_error("the law sweep was planned for another list");
+  std::uint64_t tensile = 0, shear = 0, created = 0;
+  const long boundary = static_cast<long>(boundary_.size());
+#pragma omp parallel num_threads(ranges_) if (ranges_ > 1) reduction(+ : tensile, shear, created)
+  {
+    LawEvents e;
+    // Fewer threads than ranges (a team the runtime cut short) share the ranges: same bits.
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    for (int r = thread; r < ranges_; r += team)
+      for (std::size_t h = held_begin_[r]; h < held_begin_[r + 1]; ++h) evaluate_block(held_block_[h], held_[h], e);
+#pragma omp barrier
+    ActionBlock out;
+    for (int r = thread; r < ranges_; r += team) {
+      std::size_t h = held_begin_[r];
+      for (std::size_t j = block_begin_[r]; j < block_begin_[r + 1]; ++j) {
+        if (h < held_begin_[r + 1] && held_block_[h] == j) {
+          add_held(list, h++, sums);
+          continue;
+        }
+        evaluate_block(j, out, e);
+        add_block(list, j, out, sums);
+      }
+    }
+#pragma omp for schedule(static)
+    for (long q = 0; q < boundary; ++q) add_boundary(static_cast<std::size_t>(q), sums);
+    tensile += e.tensile;
+    shear += e.shear;
+    created += e.created;
+  }
+  return {tensile, shear, created};
+}
+
+}  // namespace cdem
