@@ -20,39 +20,48 @@ using CentreTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adap
 }  // namespace
 
 std::vector<SpherePair> sphere_pairs_within(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                                            double scale, double pad, double r_max) {
+                                            double scale, double pad, double r_max, const PairFilter& keep) {
   const std::size_t n = centres.size();
   if (n < 2) return {};
   r_max = std::max(r_max, *std::max_element(radii.begin(), radii.end()));
   CentreCloud cloud{centres};
   CentreTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  std::vector<std::vector<SpherePair>> per_sphere(n);
+  constexpr std::size_t chunk = 256;  // spheres a task: one vector of pairs each, not one a sphere
+  const long chunks = static_cast<long>((n + chunk - 1) / chunk);
+  std::vector<std::vector<SpherePair>> per_chunk(static_cast<std::size_t>(chunks));
 #pragma omp parallel if (n > 2048)
   {
     std::vector<std::pair<std::uint32_t, double>> found;
     nanoflann::SearchParams params(0, 0.0f, false);
-#pragma omp for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
-      // A little more than the reach: the tree's pruning rounds, and the exact test below decides,
-      // so that the pairs found do not depend on the tree (a part of the set and the whole alike).
-      const double reach = (scale * (radii[i] + r_max) + pad) * (1 + 1e-9);
-      const double query[3] = {centres[i].x, centres[i].y, centres[i].z};
-      found.clear();
-      tree.radiusSearch(query, reach * reach, found, params);
-      auto& out = per_sphere[i];
-      for (const auto& [j, d2] : found) {
-        if (j <= i) continue;
-        const double d = norm(centres[j] - centres[i]);
-        if (d <= scale * (radii[i] + radii[j]) + pad) out.push_back({static_cast<std::uint32_t>(i), j, d});
+#pragma omp for schedule(dynamic, 1)
+    for (long c = 0; c < chunks; ++c) {
+      auto& out = per_chunk[static_cast<std::size_t>(c)];
+      for (std::size_t i = static_cast<std::size_t>(c) * chunk; i < std::min(n, (static_cast<std::size_t>(c) + 1) * chunk); ++i) {
+        // A little more than the reach: the tree's pruning rounds, and the exact test below
+        // decides, so that the pairs found do not depend on the tree (a part of the set and the
+        // whole alike).
+        const double reach = (scale * (radii[i] + r_max) + pad) * (1 + 1e-9);
+        const double query[3] = {centres[i].x, centres[i].y, centres[i].z};
+        found.clear();
+        tree.radiusSearch(query, reach * reach, found, params);
+        const std::size_t first = out.size();
+        for (const auto& [j, d2] : found) {
+          if (j <= i) continue;
+          const double d = norm(centres[j] - centres[i]);
+          if (d <= scale * (radii[i] + radii[j]) + pad && (!keep || keep(static_cast<std::uint32_t>(i), j)))
+            out.push_back({static_cast<std::uint32_t>(i), j, d});
+        }
+        std::sort(out.begin() + static_cast<long>(first), out.end(),
+                  [](const SpherePair& p, const SpherePair& q) { return p.b < q.b; });
       }
-      std::sort(out.begin(), out.end(), [](const SpherePair& p, const SpherePair& q) { return p.b < q.b; });
+      out.shrink_to_fit();
     }
   }
   std::size_t total = 0;
-  for (const auto& v : per_sphere) total += v.size();
+  for (const auto& v : per_chunk) total += v.size();
   std::vector<SpherePair> pairs;
   pairs.reserve(total);
-  for (auto& v : per_sphere) {
+  for (auto& v : per_chunk) {
     pairs.insert(pairs.end(), v.begin(), v.end());
     std::vector<SpherePair>().swap(v);  // (the exact reserve saves the growth by doubling)
   }

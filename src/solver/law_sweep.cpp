@@ -15,6 +15,7 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
   for (int r = 0; r <= ranges_; ++r) block_begin_[r] = blocks * static_cast<std::size_t>(r) / static_cast<std::size_t>(ranges_);
   held_block_.clear();
   interior_ends_.clear();
+  first_slot_.clear();
   boundary_.clear();
   boundary_offset_.assign(1, 0);
   boundary_entry_.clear();
@@ -45,7 +46,8 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
       }
     }
     held_begin_[static_cast<std::size_t>(ranges_)] = held_block_.size();
-    // The boundary particles' entries, in list order (held blocks ascend), by counting sort.
+    // A slot for each boundary end, in list order (held blocks ascend); each boundary particle's
+    // slots by counting sort.
     std::vector<std::uint32_t> index(n_particles, 0);
     for (std::uint32_t i = 0; i < n_particles; ++i)
       if (first[i] != none && !interior(i)) {
@@ -53,15 +55,20 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
         boundary_.push_back(i);
       }
     boundary_offset_.assign(boundary_.size() + 1, 0);
+    first_slot_.resize(held_block_.size());
     const auto for_each_entry = [&](auto&& take) {
-      for (std::size_t h = 0; h < held_block_.size(); ++h)
+      std::uint32_t slot = 0;
+      for (std::size_t h = 0; h < held_block_.size(); ++h) {
+        first_slot_[h] = slot;
         for (std::size_t i = 0; i < kLanes; ++i) {
           const std::size_t k = held_block_[h] * kLanes + i;
           if (k >= size_) break;
-          const std::uint32_t lane = static_cast<std::uint32_t>(h * kLanes + i);
-          if (!(interior_ends_[lane] & 1u)) take(index[list.a[k]], 2 * lane);
-          if (!(interior_ends_[lane] & 2u)) take(index[list.b[k]], 2 * lane + 1);
+          const std::uint8_t ends = interior_ends_[h * kLanes + i];
+          if (!(ends & 1u)) take(index[list.a[k]], slot++);
+          if (!(ends & 2u)) take(index[list.b[k]], slot++);
         }
+      }
+      return slot;
     };
     for_each_entry([&](std::uint32_t q, std::uint32_t) { ++boundary_offset_[q + 1]; });
     for (std::size_t q = 0; q < boundary_.size(); ++q) boundary_offset_[q + 1] += boundary_offset_[q];
@@ -69,8 +76,10 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
     std::vector<std::uint32_t> fill(boundary_offset_.begin(), boundary_offset_.end() - 1);
     for_each_entry([&](std::uint32_t q, std::uint32_t entry) { boundary_entry_[fill[q]++] = entry; });
   }
-  held_.assign(held_block_.size(), ActionBlock{});
-  held_.shrink_to_fit();
+  slot_force_.resize(boundary_entry_.size());
+  slot_force_.shrink_to_fit();
+  slot_torque_.assign(slot_force_.size(), Vec3{});
+  slot_torque_.shrink_to_fit();
 }
 
 // a - x is a + (-x), bit for bit: the sums are those of a pass that adds -F to a and F to b.
@@ -87,10 +96,10 @@ void LawSweep::add_block(const InteractionList& list, std::size_t j, const Actio
   }
 }
 
-void LawSweep::add_held(const InteractionList& list, std::size_t h, ParticleSums sums) const {
-  const ActionBlock& out = held_[h];
+void LawSweep::add_held(const InteractionList& list, std::size_t h, const ActionBlock& out, ParticleSums sums) {
   const std::size_t k0 = std::size_t{held_block_[h]} * kLanes;
   const int n = static_cast<int>(std::min<std::size_t>(kLanes, list.size() - k0));
+  std::uint32_t slot = first_slot_[h];
   for (int i = 0; i < n; ++i) {
     const std::uint8_t ends = interior_ends_[h * kLanes + static_cast<std::size_t>(i)];
     const std::uint32_t a = list.a[k0 + i], b = list.b[k0 + i];
@@ -98,10 +107,16 @@ void LawSweep::add_held(const InteractionList& list, std::size_t h, ParticleSums
     if (ends & 1u) {
       sums.force[a] -= f;
       sums.torque[a] += ActionBlock::at(out.torque_a, i);
+    } else {
+      slot_force_[slot] = -f;  // added later: x + (-f) is x - f, bit for bit
+      slot_torque_[slot++] = ActionBlock::at(out.torque_a, i);
     }
     if (ends & 2u) {
       sums.force[b] += f;
       sums.torque[b] += ActionBlock::at(out.torque_b, i);
+    } else {
+      slot_force_[slot] = f;
+      slot_torque_[slot++] = ActionBlock::at(out.torque_b, i);
     }
   }
 }
@@ -110,16 +125,8 @@ void LawSweep::add_boundary(std::size_t q, ParticleSums sums) const {
   const std::uint32_t i = boundary_[q];
   Vec3 f = sums.force[i], t = sums.torque[i];
   for (std::uint32_t e = boundary_offset_[q]; e < boundary_offset_[q + 1]; ++e) {
-    const std::uint32_t entry = boundary_entry_[e], lane = entry >> 1;
-    const ActionBlock& out = held_[lane / kLanes];
-    const int i_lane = static_cast<int>(lane % kLanes);
-    if (entry & 1u) {
-      f += out.force(i_lane);
-      t += ActionBlock::at(out.torque_b, i_lane);
-    } else {
-      f -= out.force(i_lane);
-      t += ActionBlock::at(out.torque_a, i_lane);
-    }
+    f += slot_force_[boundary_entry_[e]];
+    t += slot_torque_[boundary_entry_[e]];
   }
   sums.force[i] = f;
   sums.torque[i] = t;

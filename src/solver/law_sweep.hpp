@@ -6,11 +6,10 @@
 //
 // The list is cut into `ranges` runs of whole blocks, one thread each. A particle all of whose
 // interactions lie in one range is interior to it: that range's thread adds its actions as it
-// evaluates them. A block that touches a boundary particle (one whose interactions lie in several
-// ranges) is evaluated first, before any range starts adding, and its actions are held: its range
-// adds them to its interior particles at their place in the order, and the boundary particles then
-// sum theirs from the held blocks, in list order. With particles numbered along space, as the
-// packing numbers them, only the blocks near a cut are held.
+// evaluates them. A boundary particle (one whose interactions lie in several ranges) has the
+// actions on it kept, one slot per interaction, and once every range is done it sums its slots in
+// list order. With particles numbered along space, as the assembly numbers them, few particles lie
+// on a boundary: the slots take 48 bytes for each of their interactions.
 #pragma once
 #include <omp.h>
 
@@ -38,8 +37,9 @@ class LawSweep {
   int ranges() const { return ranges_; }
   int requested_ranges() const { return requested_; }  // the `ranges` planned for (ranges() is at most the blocks)
   std::size_t planned_size() const { return size_; }
-  std::size_t held_blocks() const { return held_block_.size(); }
+  std::size_t held_blocks() const { return held_block_.size(); }  // blocks with a boundary particle
   std::size_t boundary_particles() const { return boundary_.size(); }
+  std::size_t slots() const { return slot_force_.size(); }
 
   // Every block of `list` through evaluate_block(j, ActionBlock& out, LawEvents& events), which
   // updates block j's histories and writes its actions to out; the actions added to `sums`. The
@@ -50,9 +50,9 @@ class LawSweep {
  private:
   // The actions of block j (its lanes within the list) onto both ends' sums.
   void add_block(const InteractionList& list, std::size_t j, const ActionBlock& out, ParticleSums sums) const;
-  // Held block h onto the ends interior to its range.
-  void add_held(const InteractionList& list, std::size_t h, ParticleSums sums) const;
-  // Boundary particle q's held actions, in list order.
+  // The same for held block h: onto the ends interior to its range, into the slots for the others.
+  void add_held(const InteractionList& list, std::size_t h, const ActionBlock& out, ParticleSums sums);
+  // Boundary particle q's slots, in list order.
   void add_boundary(std::size_t q, ParticleSums sums) const;
 
   int ranges_ = 1, requested_ = 1;
@@ -61,9 +61,10 @@ class LawSweep {
   std::vector<std::uint32_t> held_block_;   // ascending
   std::vector<std::size_t> held_begin_;     // range r: held blocks [held_begin_[r], held_begin_[r + 1])
   std::vector<std::uint8_t> interior_ends_; // held lane h kLanes + i: bit 0 a, bit 1 b interior
+  std::vector<std::uint32_t> first_slot_;   // held block h: its slots from here, lane by lane, a before b
   std::vector<std::uint32_t> boundary_;     // ascending
-  std::vector<std::uint32_t> boundary_offset_, boundary_entry_;  // entry: (h kLanes + lane) 2 + side
-  std::vector<ActionBlock> held_;           // scratch: the held blocks' actions of this evaluation
+  std::vector<std::uint32_t> boundary_offset_, boundary_entry_;  // entry: a slot
+  std::vector<Vec3> slot_force_, slot_torque_;  // scratch: the action on the slot's particle (-F on a)
 };
 
 template <class EvaluateBlock>
@@ -76,21 +77,18 @@ LawEvents LawSweep::run(const InteractionList& list, ParticleSums sums, Evaluate
     LawEvents e;
     // Fewer threads than ranges (a team the runtime cut short) share the ranges: same bits.
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
-    for (int r = thread; r < ranges_; r += team)
-      for (std::size_t h = held_begin_[r]; h < held_begin_[r + 1]; ++h) evaluate_block(held_block_[h], held_[h], e);
-#pragma omp barrier
     ActionBlock out;
     for (int r = thread; r < ranges_; r += team) {
       std::size_t h = held_begin_[r];
       for (std::size_t j = block_begin_[r]; j < block_begin_[r + 1]; ++j) {
-        if (h < held_begin_[r + 1] && held_block_[h] == j) {
-          add_held(list, h++, sums);
-          continue;
-        }
         evaluate_block(j, out, e);
-        add_block(list, j, out, sums);
+        if (h < held_begin_[r + 1] && held_block_[h] == j)
+          add_held(list, h++, out, sums);
+        else
+          add_block(list, j, out, sums);
       }
     }
+#pragma omp barrier
 #pragma omp for schedule(static)
     for (long q = 0; q < boundary; ++q) add_boundary(static_cast<std::size_t>(q), sums);
     tensile += e.tensile;

@@ -256,11 +256,12 @@ bool Simulation::moved_half_skin() const {
   return rebuild != 0;
 }
 
-// The pairs within reach of the owned particles, in (a, b) order: on several ranks, the search
-// runs over the particles near this rank's part, with the whole specimen's largest radius.
-std::vector<SpherePair> Simulation::candidate_pairs() const {
+// The pairs within reach of the owned particles that `keep` keeps, in (a, b) order: on several
+// ranks, the search runs over the particles near this rank's part, with the whole specimen's
+// largest radius.
+std::vector<SpherePair> Simulation::candidate_pairs(const PairFilter& keep) const {
   const Particles& p = particles_;
-  if (!domain_.distributed()) return sphere_pairs_within(p.position, p.radius, 1.0, options_.verlet_skin);
+  if (!domain_.distributed()) return sphere_pairs_within(p.position, p.radius, 1.0, options_.verlet_skin, 0, keep);
   const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
   const double margin = (2 * r_max + options_.verlet_skin) * (1 + 1e-9);  // rounding never loses a pair
   Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -281,25 +282,25 @@ std::vector<SpherePair> Simulation::candidate_pairs() const {
     centre.push_back(x);
     radius.push_back(p.radius[i]);
   }
-  std::vector<SpherePair> pairs;
-  for (const SpherePair& q : sphere_pairs_within(centre, radius, 1.0, options_.verlet_skin, r_max)) {
-    const std::uint32_t a = near[q.a], b = near[q.b];
-    if (domain_.owns(a) || domain_.owns(b)) pairs.push_back({a, b, q.distance});
-  }
+  std::vector<SpherePair> pairs = sphere_pairs_within(
+      centre, radius, 1.0, options_.verlet_skin, r_max, [&](std::uint32_t qa, std::uint32_t qb) {
+        const std::uint32_t a = near[qa], b = near[qb];
+        return (domain_.owns(a) || domain_.owns(b)) && keep(a, b);
+      });
+  for (SpherePair& q : pairs) q = {near[q.a], near[q.b], q.distance};
   return pairs;
 }
 
 void Simulation::rebuild_candidates() {
   domain_.gather_positions(particles_);  // the search looks at every particle near the part
   domain_.migrate(particles_, links_, candidates_);
-  const auto pairs = candidate_pairs();
   const LinkLookup linked(links_, particles_.size());
+  // Most pairs within the skin are links: kept out as they are found, never held.
+  const auto pairs = candidate_pairs([&](std::uint32_t a, std::uint32_t b) { return !linked(a, b); });
   InteractionList next(model_->layout());
-  next.reserve(static_cast<std::size_t>(std::count_if(  // exactly: most pairs within the skin are links
-      pairs.begin(), pairs.end(), [&](const SpherePair& p) { return !linked(p.a, p.b); })));
+  next.reserve(pairs.size());
   std::size_t old = 0;  // both lists are sorted by (a, b): merge to keep the live contacts' histories
   for (const SpherePair& p : pairs) {
-    if (linked(p.a, p.b)) continue;
     while (old < candidates_.size() &&
            (candidates_.a[old] < p.a || (candidates_.a[old] == p.a && candidates_.b[old] < p.b)))
       ++old;

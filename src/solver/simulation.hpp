@@ -145,7 +145,7 @@ class Simulation {
   std::string first_non_finite() const;
   bool verlet_needs_rebuild() const;  // collective
   bool moved_half_skin() const;
-  std::vector<SpherePair> candidate_pairs() const;
+  std::vector<SpherePair> candidate_pairs(const PairFilter& keep) const;
   void rebuild_candidates();
   void adopt_lists();
   void agree_on_step(StepMotion& motion, LawEvents& events);

@@ -144,6 +144,7 @@ TEST(LawSweep, OnlyBlocksNearACutAreHeld) {
   // Range 0 ends with link (2000, 2001): 2001 is the one particle on both sides, in blocks 249 and 250.
   EXPECT_EQ(plan.held_blocks(), 2u);
   EXPECT_EQ(plan.boundary_particles(), 1u);
+  EXPECT_EQ(plan.slots(), 2u);  // 2001's two links
 
   const InteractionList spatial = pairs(n, 24000, 40, true, 9), scattered = pairs(n, 24000, 40, false, 9);
   LawSweep near, everywhere;
