@@ -54,10 +54,15 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
     const double wall = slowest[0];
     const double steps = static_cast<double>(opt->steps);
     const PhaseTimes& t = sim.phase_times();
+    const LawSweep& sweep = sim.link_sweep();
     fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n"
-                       "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n",
+                       "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n"
+                       "bench: the links' law phase on the first rank: {} threads, {} boundary particles, {} of {} "
+                       "blocks with one, {} slots ({:.1f} MB)\n",
                sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
-               broken, t.detection, t.laws, t.gather, t.integration);
+               broken, t.detection, t.laws, t.gather, t.integration, sweep.ranges(), sweep.boundary_particles(),
+               sweep.held_blocks(), link_blocks(sweep.planned_size()), sweep.slots(),
+               static_cast<double>(sweep.slots()) * 2 * sizeof(Vec3) / 1e6);
     fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"threads_at_end\":{},"
                "\"thread_changes\":{},\"ranks\":{},\"ghosts\":{},\"ghost_fraction\":{:.4g},"
                "\"exchanged_bytes_per_step\":{},\"communication_s\":{:.6g},\"peak_memory_bytes\":{},"

@@ -83,17 +83,30 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
 }
 
 // a - x is a + (-x), bit for bit: the sums are those of a pass that adds -F to a and F to b.
+// Consecutive lanes mostly share their a (the list is in (a, b) order): its sums stay in registers
+// over the run, the same additions without a store and a reload between each.
 void LawSweep::add_block(const InteractionList& list, std::size_t j, const ActionBlock& out, ParticleSums sums) const {
   const std::size_t k0 = j * kLanes;
   const int n = static_cast<int>(std::min<std::size_t>(kLanes, list.size() - k0));
+  std::uint32_t run = list.a[k0];
+  Vec3 f_run = sums.force[run], t_run = sums.torque[run];
   for (int i = 0; i < n; ++i) {
-    const std::uint32_t a = list.a[k0 + i], b = list.b[k0 + i];
+    const std::uint32_t a = list.a[k0 + i], b = list.b[k0 + i];  // b is never the run's a: a != b
+    if (a != run) {
+      sums.force[run] = f_run;
+      sums.torque[run] = t_run;
+      run = a;
+      f_run = sums.force[run];
+      t_run = sums.torque[run];
+    }
     const Vec3 f = out.force(i);
-    sums.force[a] -= f;
-    sums.torque[a] += ActionBlock::at(out.torque_a, i);
+    f_run -= f;
+    t_run += ActionBlock::at(out.torque_a, i);
     sums.force[b] += f;
     sums.torque[b] += ActionBlock::at(out.torque_b, i);
   }
+  sums.force[run] = f_run;
+  sums.torque[run] = t_run;
 }
 
 void LawSweep::add_held(const InteractionList& list, std::size_t h, const ActionBlock& out, ParticleSums sums) {

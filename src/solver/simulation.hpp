@@ -107,6 +107,7 @@ class Simulation {
   Particles& particles() { return particles_; }
   const InteractionList& links() const { return links_; }
   const InteractionList& candidates() const { return candidates_; }  // contact candidates (the Verlet list)
+  const LawSweep& link_sweep() const { return link_sweep_; }  // how the threads share the links
   const Domain& domain() const { return domain_; }
   // Makes every particle's state current on every rank (collective; nothing to do on one rank).
   void gather_particles(bool to_all = true) { domain_.gather_particles(particles_, to_all); }  // or to the first rank
