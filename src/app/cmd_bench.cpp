@@ -54,7 +54,8 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
     const double wall = slowest[0];
     const double steps = static_cast<double>(opt->steps);
     const PhaseTimes& t = sim.phase_times();
-    const LawSweep& sweep = sim.link_sweep();
+    const LawSweep none;
+    const LawSweep& sweep = sim.link_sweep() ? *sim.link_sweep() : none;
     fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n"
                        "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n"
                        "bench: the links' law phase on the first rank: {} threads, {} boundary particles, {} of {} "

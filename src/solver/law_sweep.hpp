@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <stdexcept>
 #include <vector>
 
@@ -65,6 +66,24 @@ class LawSweep {
   std::vector<std::uint32_t> boundary_;     // ascending
   std::vector<std::uint32_t> boundary_offset_, boundary_entry_;  // entry: a slot
   std::vector<Vec3> slot_force_, slot_torque_;  // scratch: the action on the slot's particle (-F on a)
+};
+
+// One list's plans for each thread count met since the list last changed: the thread governor
+// moves between two counts and probes a third now and then, and each plan is a pass over the list.
+class LawSweepPlans {
+ public:
+  void forget() { plans_.clear(); }  // the list changed
+  LawSweep& for_ranges(const InteractionList& list, std::size_t n_particles, int ranges) {
+    for (last_ = 0; last_ < plans_.size(); ++last_)
+      if (plans_[last_].requested_ranges() == ranges) return plans_[last_];
+    plans_.emplace_back().plan(list, n_particles, ranges);
+    return plans_[last_];
+  }
+  const LawSweep* last() const { return last_ < plans_.size() ? &plans_[last_] : nullptr; }  // the last one used
+
+ private:
+  std::deque<LawSweep> plans_;  // a deque: a plan stays where it is as others are added
+  std::size_t last_ = 0;
 };
 
 template <class EvaluateBlock>

@@ -87,8 +87,10 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
         list->history_flags.size() != blocks * l.flags * kLanes)
       return "its interaction blocks do not fit its list";
     if (const std::string why = model.misfit(*list); !why.empty()) return why;
-    for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < m; ++k) {
       if (list->a[k] >= n || list->b[k] >= n) return fmt::format("interaction {} names a particle beyond {}", k, n);
+      if (list->a[k] == list->b[k]) return fmt::format("interaction {} joins particle {} to itself", k, list->a[k]);
+    }
   }
   if (detect_contacts && s.position_at_build.size() != n)
     return "it has no Verlet list positions (taken with contact detection off)";
@@ -182,7 +184,7 @@ void Simulation::lend_snapshot(const std::function<void(const SimulationSnapshot
 void Simulation::adopt_lists() {
   link_counted_ = domain_.counted(links_);
   candidate_counted_ = domain_.counted(candidates_);
-  plan_sweeps();
+  forget_sweeps();
   const InteractionList* lists[] = {&links_, &candidates_};
   domain_.plan_ghosts(particles_.size(), lists, 2);
   domain_.exchange_ghosts(particles_);
@@ -316,7 +318,7 @@ void Simulation::rebuild_candidates() {
     adopt_lists();  // new ghosts, and their velocities
   } else {
     candidate_counted_.assign(candidates_.size(), 1);
-    plan_sweeps(false);
+    forget_sweeps(false);
   }
 }
 
@@ -324,9 +326,9 @@ int Simulation::law_ranges(const InteractionList& list) const {
   return static_cast<long>(list.size()) > options_.min_parallel_items ? governor_.threads() : 1;
 }
 
-void Simulation::plan_sweeps(bool links_too) {
-  if (links_too) link_sweep_.plan(links_, particles_.size(), law_ranges(links_));
-  candidate_sweep_.plan(candidates_, particles_.size(), law_ranges(candidates_));
+void Simulation::forget_sweeps(bool links_too) {
+  if (links_too) link_sweeps_.forget();
+  candidate_sweeps_.forget();
 }
 
 void Simulation::zero_sums() {
@@ -337,7 +339,7 @@ void Simulation::zero_sums() {
     particles_.force[i] = {};
     particles_.torque[i] = {};
   }
-  for (const auto& ghosts : domain_.ghosts_by_owner())  // summed too, then overwritten by their owners'
+  for (const auto& ghosts : domain_.ghosts_by_owner())  // summed too, partly: read by no step, never sent
     for (std::uint32_t i : ghosts) {
       particles_.force[i] = {};
       particles_.torque[i] = {};
@@ -354,17 +356,16 @@ void Simulation::step() {
 
   t0 = Clock::now();
   zero_sums();
-  if (link_sweep_.requested_ranges() != law_ranges(links_) ||
-      candidate_sweep_.requested_ranges() != law_ranges(candidates_))
-    plan_sweeps();  // the governor changed the thread count
+  LawSweep& link_sweep = link_sweeps_.for_ranges(links_, particles_.size(), law_ranges(links_));
+  LawSweep& candidate_sweep = candidate_sweeps_.for_ranges(candidates_, particles_.size(), law_ranges(candidates_));
   times_.gather += seconds_since(t0);
 
   t0 = Clock::now();
   const ParticleSums sums{particles_.force.data(), particles_.torque.data()};
-  LawEvents events = model_->evaluate(links_, particles_, dt_previous_, link_sweep_, sums,
+  LawEvents events = model_->evaluate(links_, particles_, dt_previous_, link_sweep, sums,
                                       shared ? link_counted_.data() : nullptr);
   if (options_.detect_contacts)
-    add_events(events, model_->evaluate(candidates_, particles_, dt_previous_, candidate_sweep_, sums,
+    add_events(events, model_->evaluate(candidates_, particles_, dt_previous_, candidate_sweep, sums,
                                         shared ? candidate_counted_.data() : nullptr));
   times_.laws += seconds_since(t0);
 

@@ -42,14 +42,14 @@ struct FailureCounts {
   std::uint64_t tensile = 0, shear = 0;
 };
 
-// Everything of a Simulation that evolves, as plain data: what a checkpoint saves. The adjacencies
-// are left out (they follow from the interaction lists), and so are the material and the options
+// Everything of a Simulation that evolves, as plain data: what a checkpoint saves. The law sweeps'
+// plans are left out (they follow from the interaction lists), and so are the material and the options
 // (they come from the case) and the energy request and last measured energy (a resumed run asks
 // again with request_energy()).
 struct SimulationSnapshot {
   std::string model;  // the interaction model's name (material.model)
   Particles particles;
-  InteractionList links, candidates;  // pairs, constants, histories, actions of the last evaluation
+  InteractionList links, candidates;  // pairs, constants, histories
   std::vector<Vec3> position_at_build;  // of the Verlet list (empty without contact detection)
   std::vector<VelocityGroup> groups;
   double ramp = 1, dt = 0, dt_critical = 0, dt_fixed = 0, dt_previous = 0, time = 0;
@@ -107,7 +107,7 @@ class Simulation {
   Particles& particles() { return particles_; }
   const InteractionList& links() const { return links_; }
   const InteractionList& candidates() const { return candidates_; }  // contact candidates (the Verlet list)
-  const LawSweep& link_sweep() const { return link_sweep_; }  // how the threads share the links
+  const LawSweep* link_sweep() const { return link_sweeps_.last(); }  // how the threads shared the links last
   const Domain& domain() const { return domain_; }
   // Makes every particle's state current on every rank (collective; nothing to do on one rank).
   void gather_particles(bool to_all = true) { domain_.gather_particles(particles_, to_all); }  // or to the first rank
@@ -151,14 +151,14 @@ class Simulation {
   void adopt_lists();
   void agree_on_step(StepMotion& motion, LawEvents& events);
   int law_ranges(const InteractionList& list) const;  // the law phase's threads for `list`
-  void plan_sweeps(bool links_too = true);  // for the lists and the thread count of now
+  void forget_sweeps(bool links_too = true);  // the lists changed
   void zero_sums();    // the owned particles' and the ghosts' forces and torques
   void measure_energy();
 
   Particles particles_;
   InteractionList links_, candidates_;
   std::vector<std::uint8_t> link_counted_, candidate_counted_;  // 1: this rank counts it
-  LawSweep link_sweep_, candidate_sweep_;  // how the law phase's threads share each list
+  LawSweepPlans link_sweeps_, candidate_sweeps_;  // how the law phase's threads share each list
   Domain domain_;
   std::vector<std::uint32_t> shared_;
   bool rebuild_due_ = false;  // several ranks: the last step's verdict of verlet_needs_rebuild()

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -111,7 +112,10 @@ bool same_bits(const std::vector<Vec3>& x, const std::vector<Vec3>& y) {
 TEST(LawSweep, SumsHaveTheBitsOfOneThreadInListOrder) {
   for (const bool sorted : {true, false}) {
     const std::size_t n = 3000;
-    const InteractionList list = pairs(n, 17 * 1000 + 5, 40, sorted, sorted ? 5 : 6);  // a partial last block
+    const InteractionList list = pairs(n, 17 * 1000 + 5, 40, sorted, sorted ? 5 : 6);
+    if (!sorted) {
+      ASSERT_NE(list.size() % kLanes, 0u) << "a partial last block";
+    }
     const Sums reference = one_thread_pass(list, n);
     for (const int ranges : {1, 2, 3, 7}) {
       for (const bool cut_short : {false, true}) {
@@ -127,6 +131,23 @@ TEST(LawSweep, SumsHaveTheBitsOfOneThreadInListOrder) {
         EXPECT_EQ(events.tensile, list.size()) << at;
       }
     }
+  }
+}
+
+// Lists of no block, a partial one and two, over more ranges than blocks.
+TEST(LawSweep, ShortListsOverMoreRangesThanBlocks) {
+  for (const std::size_t m : {0, 1, 5, 8, 13}) {
+    const InteractionList list = pairs(12, m, 3, false, 20 + m);
+    const Sums reference = one_thread_pass(list, 12);
+    std::vector<int> evaluations;
+    LawEvents events;
+    LawSweep plan;
+    const Sums s = swept(list, 12, 4, false, evaluations, events, &plan);
+    EXPECT_TRUE(same_bits(s.force, reference.force)) << m << " interactions";
+    EXPECT_TRUE(same_bits(s.torque, reference.torque)) << m << " interactions";
+    EXPECT_EQ(static_cast<std::size_t>(std::count(evaluations.begin(), evaluations.end(), 1)), link_blocks(m));
+    EXPECT_EQ(plan.ranges(), static_cast<int>(std::max<std::size_t>(1, link_blocks(m))));
+    EXPECT_EQ(plan.requested_ranges(), 4);
   }
 }
 

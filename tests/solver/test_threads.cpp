@@ -1,5 +1,5 @@
-// Results do not depend on the number of OpenMP threads: every interaction writes its own slot
-// and each particle sums its slots in a fixed order.
+// Results do not depend on the number of OpenMP threads: each particle sums its interactions'
+// actions in list order whatever thread evaluates them (solver/law_sweep.hpp).
 #include <gtest/gtest.h>
 #include <omp.h>
 
