@@ -2,6 +2,8 @@
 // the one that took it, and a snapshot that does not fit is refused before anything changes.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "core/error.hpp"
 #include "core/floating_point.hpp"
 #include "support/crushed_prism.hpp"
@@ -48,6 +50,20 @@ TEST(CheckpointSnapshot, RestoreRefusesAnInteractionNamingNoParticle) {
   SimulationSnapshot s = sim.snapshot();
   s.links.b.back() = static_cast<std::uint32_t>(s.particles.size());
   EXPECT_THROW(sim.restore(s), InputError);
+}
+
+// The law phase adds -F to a and F to b: a pair of one particle would have no meaning (and its
+// force would cancel) whatever it held.
+TEST(CheckpointSnapshot, RestoreRefusesAnInteractionOfOneParticle) {
+  Simulation sim = testing::crushed_prism();
+  SimulationSnapshot s = sim.snapshot();
+  s.links.b.back() = s.links.a.back();
+  try {
+    sim.restore(s);
+    ADD_FAILURE() << "restored";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("to itself"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
