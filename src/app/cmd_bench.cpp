@@ -57,11 +57,11 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
     const LawSweep none;
     const LawSweep& sweep = sim.link_sweep() ? *sim.link_sweep() : none;
     fmt::print(stderr, "bench: dt = {:.4g} s (critical {:.4g} s), lambda = {:.4f}, Z = {:.3f}, broken links {}\n"
-                       "bench: seconds (warm-up included): detection {:.3f}, laws {:.3f}, gather {:.3f}, integration {:.3f}\n"
+                       "bench: seconds (warm-up included): detection {:.3f}, laws and sums {:.3f}, zeroing {:.3f}, integration {:.3f}\n"
                        "bench: the links' law phase on the first rank: {} threads, {} boundary particles, {} of {} "
                        "blocks with one, {} slots ({:.1f} MB)\n",
                sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
-               broken, t.detection, t.laws, t.gather, t.integration, sweep.ranges(), sweep.boundary_particles(),
+               broken, t.detection, t.laws, t.zero_and_energy, t.integration, sweep.ranges(), sweep.boundary_particles(),
                sweep.held_blocks(), link_blocks(sweep.planned_size()), sweep.slots(),
                static_cast<double>(sweep.slots()) * 2 * sizeof(Vec3) / 1e6);
     fmt::print("{{\"particles\":{},\"links\":{},\"steps\":{},\"threads\":{},\"threads_at_end\":{},"

@@ -51,7 +51,7 @@ void print_test_end(const std::string& name, const TestResult& r, const PhaseTim
   if (!r.quasi_static) fmt::print(stderr, "{}: warning: {}\n", name, quasi_static_warning(r));
   if (quiet) return;
   const double total = timer.total();
-  const double solver = t.detection + t.laws + t.gather + t.integration;
+  const double solver = t.detection + t.laws + t.zero_and_energy + t.integration;
   const double other = std::max(0.0, total - solver - timer.output - timer.checkpoint);
   fmt::print(stderr, "{}: {} steps, stop: {}, peak {:.4g} MPa at strain {:.4e}, {} links broken ({} tensile, {} shear)\n",
              name, r.steps, enum_name(r.stop_reason), r.peak_stress * 1e-6, r.peak_strain, r.broken_tensile + r.broken_shear,
@@ -61,8 +61,8 @@ void print_test_end(const std::string& name, const TestResult& r, const PhaseTim
     fmt::print(stderr, "{}:   {:<14} {:9.2f} {:5.1f}\n", name, phase, s, total > 0 ? 100 * s / total : 0.0);
   };
   line("detection", t.detection);
-  line("laws", t.laws);
-  line("gather+energy", t.gather);
+  line("laws+sums", t.laws);
+  line("zero+energy", t.zero_and_energy);
   line("integration", t.integration);
   if (t.communication > 0) line("(of which MPI)", t.communication);
   line("output", timer.output);

@@ -358,7 +358,7 @@ void Simulation::step() {
   zero_sums();
   LawSweep& link_sweep = link_sweeps_.for_ranges(links_, particles_.size(), law_ranges(links_));
   LawSweep& candidate_sweep = candidate_sweeps_.for_ranges(candidates_, particles_.size(), law_ranges(candidates_));
-  times_.gather += seconds_since(t0);
+  times_.zero_and_energy += seconds_since(t0);
 
   t0 = Clock::now();
   const ParticleSums sums{particles_.force.data(), particles_.torque.data()};
@@ -371,7 +371,7 @@ void Simulation::step() {
 
   t0 = Clock::now();
   if (energy_requested_) measure_energy();
-  times_.gather += seconds_since(t0);
+  times_.zero_and_energy += seconds_since(t0);
 
   t0 = Clock::now();
   StepMotion motion = integrate_leapfrog(particles_, groups_, ramp_, dt_, options_.local_damping,

@@ -34,7 +34,9 @@ struct SolverOptions {
 };
 
 struct PhaseTimes {  // seconds, accumulated
-  double detection = 0, laws = 0, gather = 0, integration = 0;
+  // laws: the laws and the sums of their actions on the particles; zero_and_energy: zeroing the
+  // sums before, and the energy measure when asked for.
+  double detection = 0, laws = 0, zero_and_energy = 0, integration = 0;
   double communication = 0;  // with the other MPI ranks (waiting included), also inside the above
 };
 

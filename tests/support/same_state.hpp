@@ -70,7 +70,7 @@ inline std::string state_difference(const SimulationSnapshot& x, const Simulatio
   check("failures", x.failures.tensile == y.failures.tensile && x.failures.shear == y.failures.shear);
   if (with_phase_times)
     check("times", same_bits(x.times.detection, y.times.detection) && same_bits(x.times.laws, y.times.laws) &&
-                       same_bits(x.times.gather, y.times.gather) &&
+                       same_bits(x.times.zero_and_energy, y.times.zero_and_energy) &&
                        same_bits(x.times.integration, y.times.integration));
   return diff;
 }
