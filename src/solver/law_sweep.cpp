@@ -68,7 +68,6 @@ void LawSweep::plan(const InteractionList& list, std::size_t n_particles, int ra
           if (!(ends & 2u)) take(index[list.b[k]], slot++);
         }
       }
-      return slot;
     };
     for_each_entry([&](std::uint32_t q, std::uint32_t) { ++boundary_offset_[q + 1]; });
     for (std::size_t q = 0; q < boundary_.size(); ++q) boundary_offset_[q + 1] += boundary_offset_[q];
