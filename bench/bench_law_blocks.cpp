@@ -27,7 +27,7 @@ Workload make_workload(int cells) {
   const Material m;
   const Assembly a =
       assemble(testing::fcc_packing(cells, cells, cells, 0.02, 0.005, 0.0075, 0.08, 3), AssemblyOptions{});
-  Workload w{testing::particles_of(a, 2400 / 0.64, false), testing::intact_links(a, m), law_settings(m)};
+  Workload w{testing::particles_of(a, 2400 / 0.64, false), testing::intact_links(a), law_settings(m)};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t i = 0; i < w.particles.size(); ++i) {

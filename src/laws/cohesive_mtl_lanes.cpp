@@ -20,8 +20,9 @@ namespace cdem {
   if (scalar == all) return all;
 
   const PairKinematicsOf<Lanes> kin = load_kinematics(pairs);
-  const auto field = [&](std::size_t f) { return load_row(rows.constants + f * kLanes); };
-  const InteractionConstantsOf<Lanes> con{field(0), field(1), field(2), field(3), field(4), field(5)};
+  // The constants from the radii and D_init (row 0), as the scalar law computes them.
+  const InteractionConstantsOf<Lanes> con =
+      interaction_constants<Lanes>(kin.radius_a, kin.radius_b, load_row(rows.constants), s.stiffness);
   double* const v = rows.values;
   Vec3Lanes rolling_angle = load_rows(v + rolling_angle_row * kLanes);
   Vec3Lanes plastic_rolling_angle = load_rows(v + plastic_rolling_angle_row * kLanes);

@@ -27,15 +27,15 @@ struct CohesiveMtlModel {
   using Constants = InteractionConstants;
   using History = InteractionHistory;
   using Settings = LawSettings;
+  // What the solver keeps of the constants: the reference distance. The others follow from it,
+  // the radii and the material (Eqs. 2, 10-12), recomputed at each evaluation.
+  struct Stored {
+    double initial_distance = 0;  // D_init, m
+  };
 
   template <class C, class F>
-  static constexpr void constant_fields(C& c, F&& f) {
-    f(c.normal_stiffness);
-    f(c.shear_stiffness);
-    f(c.rolling_stiffness);
-    f(c.plastic_moment);
-    f(c.interaction_area);
-    f(c.initial_distance);
+  static constexpr void stored_fields(C& c, F&& f) {
+    f(c.initial_distance);  // row 0
   }
   template <class H, class F>
   static constexpr void history_fields(H& h, F&& f) {
@@ -56,7 +56,13 @@ struct CohesiveMtlModel {
   static constexpr std::array<std::uint8_t, 2> flag_values = {5, 3};
 
   static Settings settings(const Material& m) { return law_settings(m); }
-  // Eqs. 2, 10-12 at the link's stress-free distance; a contact's reference distance is Ra + Rb.
+  // A link is stress-free at its initial distance; a contact's reference distance is Ra + Rb.
+  static Stored link_stored(double /*ra*/, double /*rb*/, double initial_distance) { return {initial_distance}; }
+  static Stored contact_stored(double ra, double rb) { return {ra + rb}; }
+  static Constants constants(const Stored& st, double ra, double rb, const Settings& s) {
+    return interaction_constants<double>(ra, rb, st.initial_distance, s.stiffness);
+  }
+  // The same, from the material (`cdem law`, the tests).
   static Constants link_constants(double ra, double rb, double initial_distance, const Material& m) {
     return interaction_constants(ra, rb, initial_distance, m);
   }

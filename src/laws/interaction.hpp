@@ -32,6 +32,18 @@ struct InteractionConstantsOf {
 };
 using InteractionConstants = InteractionConstantsOf<double>;
 
+// The material's factors of Eqs. 2, 10-12, so that an interaction's constants follow from its two
+// radii and its reference distance alone: the solver keeps only that distance and recomputes the
+// rest at each evaluation (40 bytes a link less, docs/performance.md); laws/stiffness.hpp computes them.
+struct StiffnessRule {
+  double young_modulus = 0;   // E, Pa
+  double normal_factor = 1;   // (1 + alpha) of Eq. 2 (1 for Fig. 8's runs)
+  double normal_divisor = 1;  // beta (1 + nu) + gamma (1 - alpha nu) of Eq. 2 (1 for Fig. 8's runs)
+  double shear_ratio = 0;     // Ks/Kn: (1 - alpha nu)/(1 + nu), or kappa of Fig. 8's runs
+  double rolling_factor = 0;  // beta_r E of Eq. 11, Pa
+  double plastic_factor = 0;  // eta T of Eq. 12, Pa
+};
+
 // Settings shared by every interaction of one material.
 struct LawSettings {
   double tension_cutoff = 0;        // T, Pa
@@ -41,6 +53,7 @@ struct LawSettings {
   double tan_friction_contact = 0;  // tan(Phi_c)
   bool mtl_enabled = true;
   bool carry_rolling_frame = true;  // RollingFrame::carried
+  StiffnessRule stiffness;          // the constants of an interaction from its radii and distance
 };
 
 // What an interaction remembers between steps. Vectors are in the global frame.

@@ -36,14 +36,12 @@ struct LinearContactModel {
   };
   struct Settings {
     double tan_friction = 0;  // tan(Phi_c)
+    StiffnessRule stiffness;  // Eq. 2 at D = Ra + Rb
   };
+  struct Stored {};  // the constants follow from the radii alone
 
   template <class C, class F>
-  static constexpr void constant_fields(C& c, F&& f) {
-    f(c.normal_stiffness);
-    f(c.shear_stiffness);
-    f(c.contact_distance);
-  }
+  static constexpr void stored_fields(C&, F&&) {}
   template <class H, class F>
   static constexpr void history_fields(H& h, F&& f) {
     f(h.state);
@@ -54,12 +52,15 @@ struct LinearContactModel {
   static constexpr std::array<std::uint8_t, 1> flag_values = {2};
 
   static Settings settings(const Material& m) {
-    return {std::tan(m.friction_angle_contact * std::numbers::pi / 180)};
+    return {std::tan(m.friction_angle_contact * std::numbers::pi / 180), stiffness_rule(m)};
   }
-  static Constants contact_constants(double ra, double rb, const Material& m) {
-    const InteractionConstants c = interaction_constants(ra, rb, ra + rb, m);
+  static Stored link_stored(double, double, double) { return {}; }
+  static Stored contact_stored(double, double) { return {}; }
+  static Constants constants(const Stored&, double ra, double rb, const Settings& s) {
+    const InteractionConstants c = interaction_constants<double>(ra, rb, ra + rb, s.stiffness);
     return {c.normal_stiffness, c.shear_stiffness, ra + rb};
   }
+  static Constants contact_constants(double ra, double rb, const Material& m) { return constants({}, ra, rb, settings(m)); }
   static Constants link_constants(double ra, double rb, double /*initial_distance*/, const Material& m) {
     return contact_constants(ra, rb, m);
   }

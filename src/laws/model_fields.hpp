@@ -1,5 +1,5 @@
 // How an interaction model's records are laid out in memory. A model lists the fields of its
-// constants and of its history with a visitor (constant_fields, history_fields); the solver stores
+// stored constants and of its history with a visitor (stored_fields, history_fields); the solver stores
 // each field of a block of kLanes interactions as rows of kLanes consecutive values, lane i for the
 // block's interaction i, so that the eight-at-once code reads or writes a field with one vector
 // instruction. A Vec3 takes three value rows (x, y, z), a double one value row, and an enumeration
@@ -85,9 +85,9 @@ struct RowWriter {
 
 template <class Model>
 constexpr FieldCount constant_rows() {
-  typename Model::Constants c{};
+  typename Model::Stored c{};
   detail::RowCounter count;
-  Model::constant_fields(c, count);
+  Model::stored_fields(c, count);
   return count.n;
 }
 

@@ -14,16 +14,21 @@
 
 namespace cdem {
 
-// What a model declares. Constants and History are plain records whose fields constant_fields
-// and history_fields visit (Vec3, double or a one-byte enumeration each; the first enumeration of
-// the history is the state, 0 meaning "not interacting": laws/model_fields.hpp).
+// What a model declares. Stored and History are plain records whose fields stored_fields and
+// history_fields visit (Vec3, double or a one-byte enumeration each; the first enumeration of the
+// history is the state, 0 meaning "not interacting": laws/model_fields.hpp). Stored is what the
+// solver keeps of an interaction's constants; constants() rebuilds the Constants the laws take
+// from it, the two radii and the settings.
 template <class M>
 concept InteractionModelPolicy =
-    requires(const PairKinematics& k, typename M::Constants c, typename M::History h, const typename M::Settings& s,
+    requires(const PairKinematics& k, typename M::Constants c, const typename M::Stored& st, typename M::History h, const typename M::Settings& s,
              const Material& m, double x, std::uint8_t state) {
       { M::name } -> std::convertible_to<std::string_view>;
       { M::bonded } -> std::convertible_to<bool>;
       { M::settings(m) } -> std::same_as<typename M::Settings>;
+      { M::link_stored(x, x, x) } -> std::same_as<typename M::Stored>;
+      { M::contact_stored(x, x) } -> std::same_as<typename M::Stored>;
+      { M::constants(st, x, x, s) } -> std::same_as<typename M::Constants>;
       { M::link_constants(x, x, x, m) } -> std::same_as<typename M::Constants>;
       { M::contact_constants(x, x, m) } -> std::same_as<typename M::Constants>;
       { M::link_history() } -> std::same_as<typename M::History>;

@@ -1,8 +1,6 @@
 #include "laws/stiffness.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace cdem {
 
@@ -12,28 +10,21 @@ double poisson_ratio_from_stiffness_ratio(const MicroMacro& mm, double kappa) {
   return (1 - kappa) / (mm.alpha + kappa);
 }
 
-InteractionConstants interaction_constants(double radius_a, double radius_b, double reference_distance,
-                                           const Material& m) {
-  const double pi = std::numbers::pi;
-  const double r = std::min(radius_a, radius_b);
-  const double nu = m.poisson_ratio;
+StiffnessRule stiffness_rule(const Material& m) {
   const MicroMacro& mm = m.micro_macro;
-  InteractionConstants c;
-  c.interaction_area = pi * r * r;  // Sint = pi min(Ra,Rb)^2
-  c.initial_distance = reference_distance;
-  if (m.stiffness_ratio) {  // Fig. 8's identification runs
-    c.normal_stiffness = m.young_modulus * c.interaction_area / reference_distance;
-    c.shear_stiffness = c.normal_stiffness * *m.stiffness_ratio;
+  const double nu = m.poisson_ratio;
+  StiffnessRule k;
+  k.young_modulus = m.young_modulus;
+  if (m.stiffness_ratio) {  // Fig. 8's identification runs: Kn = E Sint / D_init (x 1 / 1: the same bits)
+    k.shear_ratio = *m.stiffness_ratio;
   } else {
-    // Eq. 2: Kn = (E Sint / D_init) (1 + alpha) / (beta (1 + nu) + gamma (1 - alpha nu)), Ks = Kn (1 - alpha nu)/(1 + nu)
-    c.normal_stiffness = m.young_modulus * c.interaction_area / reference_distance * (1 + mm.alpha) /
-                         (mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu));
-    c.shear_stiffness = c.normal_stiffness * shear_to_normal_ratio(mm, nu);
+    k.normal_factor = 1 + mm.alpha;
+    k.normal_divisor = mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu);
+    k.shear_ratio = shear_to_normal_ratio(mm, nu);
   }
-  const double inertia = pi * r * r * r * r / 4;  // I of the equivalent beam, Eq. 10-11
-  c.rolling_stiffness = m.mtl.beta_r * m.young_modulus * inertia / reference_distance;  // Eq. 11
-  c.plastic_moment = m.mtl.eta * m.tension_cutoff * inertia / r;                        // Eq. 12
-  return c;
+  k.rolling_factor = m.mtl.beta_r * m.young_modulus;
+  k.plastic_factor = m.mtl.eta * m.tension_cutoff;
+  return k;
 }
 
 LawSettings law_settings(const Material& m) {
@@ -46,6 +37,7 @@ LawSettings law_settings(const Material& m) {
   s.tan_friction_contact = std::tan(m.friction_angle_contact * deg);
   s.mtl_enabled = m.mtl.enabled;
   s.carry_rolling_frame = m.mtl.frame == RollingFrame::carried;
+  s.stiffness = stiffness_rule(m);
   return s;
 }
 

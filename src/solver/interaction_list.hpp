@@ -1,5 +1,6 @@
-// Interactions as parallel arrays: the pair, its constants and its history, the last two in blocks
-// of kLanes interactions (laws/model_fields.hpp) for the law lanes (docs/performance.md). The list
+// Interactions as parallel arrays: the pair, what it keeps of its constants (the model's Stored:
+// the rest follows from the radii) and its history, the last two in blocks of kLanes interactions
+// (laws/model_fields.hpp) for the law lanes (docs/performance.md). The list
 // knows the sizes of a model's records (its layout), not their meaning: the typed accessors take the
 // model as a template argument. The actions of an evaluation are not kept: they are added to the
 // particles' sums as they come (solver/law_sweep.hpp), which keeps 80 bytes a link out of memory.
@@ -18,7 +19,7 @@ namespace cdem {
 // The number of blocks of m interactions (the last one may be partial).
 constexpr std::size_t link_blocks(std::size_t m) { return (m + kLanes - 1) / kLanes; }
 
-// Rows a model's interaction takes: doubles of constants, doubles and flag bytes of history.
+// Rows a model's interaction takes: doubles of stored constants, doubles and flag bytes of history.
 struct InteractionLayout {
   std::size_t constants = 0, values = 0, flags = 0;
   bool operator==(const InteractionLayout&) const = default;
@@ -56,8 +57,8 @@ struct ActionBlock {
 struct InteractionList {
   InteractionLayout layout;  // set by the first add<Model>, or given
   std::vector<std::uint32_t> a, b;
-  // Block j of each: its rows, field by field (the constants never change once added). The last
-  // block is padded with zeros (zero flags: state 0).
+  // Block j of each: its rows, field by field (the stored constants never change once added). The
+  // last block is padded with zeros (zero flags: state 0).
   std::vector<double> constant_blocks;
   std::vector<double> history_values;
   std::vector<std::uint8_t> history_flags;
@@ -83,18 +84,24 @@ struct InteractionList {
   void append(const InteractionList& from, std::size_t k);
 
   template <class Model>
-  typename Model::Constants constants(std::size_t k) const;
+  typename Model::Stored stored(std::size_t k) const;
+  // Interaction k's constants, from what it stores and its particles' radii.
+  template <class Model>
+  typename Model::Constants constants(std::size_t k, const std::vector<double>& radius,
+                                      const typename Model::Settings& s) const {
+    return Model::constants(stored<Model>(k), radius[a[k]], radius[b[k]], s);
+  }
   template <class Model>
   typename Model::History history(std::size_t k) const;
   template <class Model>
-  void set_constants(std::size_t k, const typename Model::Constants& c);
+  void set_stored(std::size_t k, const typename Model::Stored& c);
   template <class Model>
   void set_history(std::size_t k, const typename Model::History& h);
   template <class Model>
-  void add(std::uint32_t ia, std::uint32_t ib, const typename Model::Constants& c, const typename Model::History& h) {
+  void add(std::uint32_t ia, std::uint32_t ib, const typename Model::Stored& c, const typename Model::History& h) {
     use_layout(layout_of<Model>());
     add_pair(ia, ib);
-    set_constants<Model>(size() - 1, c);
+    set_stored<Model>(size() - 1, c);
     set_history<Model>(size() - 1, h);
   }
 
@@ -107,19 +114,19 @@ struct InteractionList {
 // The typed accessors take Model's layout as a constant: the list's own is Model's (add<Model> and
 // the solver's checks see to it).
 template <class Model>
-typename Model::Constants InteractionList::constants(std::size_t k) const {
+typename Model::Stored InteractionList::stored(std::size_t k) const {
   constexpr InteractionLayout L = layout_of<Model>();
-  typename Model::Constants c;
+  typename Model::Stored c;
   detail::RowReader read{constant_blocks.data() + k / kLanes * L.constants * kLanes, nullptr, k % kLanes};
-  Model::constant_fields(c, read);
+  Model::stored_fields(c, read);
   return c;
 }
 
 template <class Model>
-void InteractionList::set_constants(std::size_t k, const typename Model::Constants& c) {
+void InteractionList::set_stored(std::size_t k, const typename Model::Stored& c) {
   constexpr InteractionLayout L = layout_of<Model>();
   detail::RowWriter write{constant_blocks.data() + k / kLanes * L.constants * kLanes, nullptr, k % kLanes};
-  Model::constant_fields(c, write);
+  Model::stored_fields(c, write);
 }
 
 template <class Model>

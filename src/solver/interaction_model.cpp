@@ -29,10 +29,10 @@ class ModelAdapter final : public InteractionModel {
 
   void add_link(InteractionList& list, std::uint32_t a, std::uint32_t b, double ra, double rb,
                 double initial_distance) const override {
-    list.add<M>(a, b, M::link_constants(ra, rb, initial_distance, material_), M::link_history());
+    list.add<M>(a, b, M::link_stored(ra, rb, initial_distance), M::link_history());
   }
   void add_candidate(InteractionList& list, std::uint32_t a, std::uint32_t b, double ra, double rb) const override {
-    list.add<M>(a, b, M::contact_constants(ra, rb, material_), typename M::History{});
+    list.add<M>(a, b, M::contact_stored(ra, rb), typename M::History{});
   }
 
   void start_links(InteractionList& links) const override {
@@ -48,14 +48,15 @@ class ModelAdapter final : public InteractionModel {
     });
   }
 
-  PairStiffness stiffness(const InteractionList& list, std::size_t k) const override {
-    return M::stiffness(list.constants<M>(k), settings_);
+  PairStiffness stiffness(const InteractionList& list, std::size_t k, const Radii& radius) const override {
+    return M::stiffness(list.constants<M>(k, radius, settings_), settings_);
   }
-  double elastic_energy(const InteractionList& list, std::size_t k, double distance) const override {
-    return M::elastic_energy(distance, list.constants<M>(k), settings_, list.history<M>(k));
+  double elastic_energy(const InteractionList& list, std::size_t k, const Radii& radius,
+                        double distance) const override {
+    return M::elastic_energy(distance, list.constants<M>(k, radius, settings_), settings_, list.history<M>(k));
   }
-  double dissipated_energy(const InteractionList& list, std::size_t k) const override {
-    return M::dissipated_energy(list.constants<M>(k), settings_, list.history<M>(k));
+  double dissipated_energy(const InteractionList& list, std::size_t k, const Radii& radius) const override {
+    return M::dissipated_energy(list.constants<M>(k, radius, settings_), settings_, list.history<M>(k));
   }
 
   std::string misfit(const InteractionList& list) const override {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "laws/material.hpp"
 #include "laws/pair.hpp"
@@ -42,9 +43,12 @@ class InteractionModel {
   virtual LawEvents evaluate(InteractionList& list, const Particles& p, double dt, LawSweep& sweep, ParticleSums sums,
                              const std::uint8_t* counted = nullptr) const = 0;
 
-  virtual PairStiffness stiffness(const InteractionList& list, std::size_t k) const = 0;
-  virtual double elastic_energy(const InteractionList& list, std::size_t k, double distance) const = 0;
-  virtual double dissipated_energy(const InteractionList& list, std::size_t k) const = 0;
+  // Interaction k's stiffnesses and energies; its constants follow from its particles' radii.
+  using Radii = std::vector<double>;
+  virtual PairStiffness stiffness(const InteractionList& list, std::size_t k, const Radii& radius) const = 0;
+  virtual double elastic_energy(const InteractionList& list, std::size_t k, const Radii& radius,
+                                double distance) const = 0;
+  virtual double dissipated_energy(const InteractionList& list, std::size_t k, const Radii& radius) const = 0;
   // Why the list's records are not this model's ("" when they are): its layout, a flag out of range.
   virtual std::string misfit(const InteractionList& list) const = 0;
 };

@@ -38,7 +38,7 @@ void evaluate_scalar_law(InteractionList& list, std::size_t k, const Particles& 
   typename M::History h = list.history<M>(k);
   const PairKinematics kin{p.position[ia], p.position[ib], p.radius[ia], p.radius[ib], p.velocity[ia],
                            p.velocity[ib], p.angular_velocity[ia], p.angular_velocity[ib], dt};
-  const PairActions act = M::evaluate(kin, list.constants<M>(k), s, h);
+  const PairActions act = M::evaluate(kin, list.constants<M>(k, p.radius, s), s, h);
   list.set_history<M>(k, h);
   out.set(lane, act.force_b, act.torque_a, act.torque_b);
   if (act.broke_now) (act.failure == FailureMode::tensile ? events.tensile : events.shear) += weight;

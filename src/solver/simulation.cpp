@@ -483,7 +483,7 @@ double Simulation::elastic_energy() const {
     for (std::size_t k = 0; k < list->size(); ++k) {
       if (!(*counted)[k]) continue;
       const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e.add(model_->elastic_energy(*list, k, d));
+      e.add(model_->elastic_energy(*list, k, particles_.radius, d));
     }
   domain_.sum(&e, 1);
   return e.value();
@@ -492,7 +492,7 @@ double Simulation::elastic_energy() const {
 double Simulation::dissipated_energy() const {
   ExactSum e;
   for (std::size_t k = 0; k < links_.size(); ++k)
-    if (link_counted_[k]) e.add(model_->dissipated_energy(links_, k));
+    if (link_counted_[k]) e.add(model_->dissipated_energy(links_, k, particles_.radius));
   domain_.sum(&e, 1);
   return e.value();
 }

@@ -19,7 +19,7 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
       if (list.state(k) == 0 && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
-      const PairStiffness c = model.stiffness(list, k);
+      const PairStiffness c = model.stiffness(list, k, p.radius);
       const double kr = c.rolling;
       for (int ax = 0; ax < 3; ++ax) {
         const double n2 = nrm[ax] * nrm[ax];

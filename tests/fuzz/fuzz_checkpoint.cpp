@@ -30,7 +30,7 @@ cdem::Simulation small_simulation() {
   intact.state = cdem::InteractionState::intact;
   for (std::uint32_t a = 0; a < 8; ++a)
     for (std::uint32_t bit : {1u, 2u, 4u})
-      if ((a & bit) == 0) links.add<cdem::CohesiveMtlModel>(a, a | bit, cdem::interaction_constants(r, r, d, material), intact);
+      if ((a & bit) == 0) links.add<cdem::CohesiveMtlModel>(a, a | bit, {d}, intact);
   cdem::VelocityGroup low, high;
   low.velocity = {0.5, 0, 0};
   high.velocity = {-0.5, 0, 0};

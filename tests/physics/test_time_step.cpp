@@ -44,7 +44,7 @@ Simulation loaded_cluster(bool mtl) {
   SolverOptions o;
   o.local_damping = 0;
   o.time_step_safety = 1.0;  // the critical estimate itself, no margin
-  return Simulation(std::move(p), testing::intact_links(a, m), m, o);
+  return Simulation(std::move(p), testing::intact_links(a), m, o);
 }
 
 TEST(SolverTimeStep, TwoSpheresMatchTheAnalyticCriticalStep) {
@@ -60,7 +60,7 @@ TEST(SolverTimeStep, TwoSpheresMatchTheAnalyticCriticalStep) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add<CohesiveMtlModel>(0, 1, c, intact);
+  links.add<CohesiveMtlModel>(0, 1, {c.initial_distance}, intact);
   Simulation sim(std::move(p), std::move(links), m, SolverOptions{});
   const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
   const double inertia = 0.4 * mass * r * r;
@@ -101,7 +101,7 @@ Modes linear_modes(const Simulation& sim, bool mtl) {
     const Vec3 nv = branch / d;
     const double half_gap = 0.5 * (d - p.radius[a] - p.radius[b]);
     const double ra = p.radius[a] + half_gap, rb = p.radius[b] + half_gap;
-    const InteractionConstants c = links.constants<CohesiveMtlModel>(l);
+    const InteractionConstants c = links.constants<CohesiveMtlModel>(l, p.radius, law_settings(sim.material()));
     const Eigen::Vector3d ne(nv.x, nv.y, nv.z);
     const Eigen::Matrix3d nn = ne * ne.transpose(), tangent = Eigen::Matrix3d::Identity() - nn;
     Eigen::Matrix<double, 3, 12> bm;  // Delta = bm (uA, thA, uB, thB)

@@ -46,7 +46,7 @@ TEST(SolverContacts, LinkedPairsAreNeverContacts) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add<CohesiveMtlModel>(0, 1, interaction_constants(r, r, 2 * r - 1e-6, m), intact);
+  links.add<CohesiveMtlModel>(0, 1, {2 * r - 1e-6}, intact);
   VelocityGroup fixed, moving;
   moving.velocity = {-1e-3, 0, 0};
   Simulation sim(std::move(p), std::move(links), m, SolverOptions{}, {fixed, moving});

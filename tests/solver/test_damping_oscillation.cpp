@@ -62,7 +62,7 @@ Trace oscillate(double lambda, double omega_dt, double periods, double speed) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add<CohesiveMtlModel>(0, 1, c, intact);
+  links.add<CohesiveMtlModel>(0, 1, {c.initial_distance}, intact);
   SolverOptions o;
   o.local_damping = lambda;
   o.detect_contacts = false;

@@ -48,7 +48,7 @@ Simulation two_sphere_oscillator(double safety) {
   InteractionList links;
   InteractionHistory intact;
   intact.state = InteractionState::intact;
-  links.add<CohesiveMtlModel>(0, 1, interaction_constants(r, r, 2 * r, m), intact);
+  links.add<CohesiveMtlModel>(0, 1, {2 * r}, intact);
   return Simulation(std::move(p), std::move(links), m, undamped(safety));
 }
 
@@ -74,7 +74,7 @@ Simulation bonded_cluster(double r_min, double r_max, bool mtl, double safety) {
     p.velocity[i] = {0.1 * jiggle(), 0.1 * jiggle(), 0.1 * jiggle()};
     p.angular_velocity[i] = {10 * jiggle(), 10 * jiggle(), 10 * jiggle()};
   }
-  return Simulation(std::move(p), testing::intact_links(a, m), m, undamped(safety));
+  return Simulation(std::move(p), testing::intact_links(a), m, undamped(safety));
 }
 
 bool all_intact(const Simulation& sim) {

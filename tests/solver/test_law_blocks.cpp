@@ -72,7 +72,7 @@ Links random_links(std::size_t n, std::uint64_t seed) {
       out.particles.velocity[i] = 1e-3 * unit();
       out.particles.angular_velocity[i] = 0.1 * unit();
     }
-    out.list.add<CohesiveMtlModel>(static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1), con, h);
+    out.list.add<CohesiveMtlModel>(static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1), {d0}, h);
     out.cases.push_back(c);
   }
   return out;
@@ -121,7 +121,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(lane_out.force(i), scalar_out.force(i), "force" + at));
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_a, i), ActionBlock::at(scalar_out.torque_a, i), "torque on a" + at));
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_b, i), ActionBlock::at(scalar_out.torque_b, i), "torque on b" + at));
-      const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k);  // |Mr| = Mplas after a yield
+      const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k, start.particles.radius, law_settings(Material{}));  // |Mr| = Mplas after a yield
       const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
@@ -145,7 +145,7 @@ TEST(LawBlocks, HoldingLinksStayInTheLanes) {
     h.state = InteractionState::intact;
     links.list.set_history<CohesiveMtlModel>(k, h);
     const Vec3 xa = links.particles.position[2 * k], xb = links.particles.position[2 * k + 1];
-    links.particles.position[2 * k + 1] = xa + links.list.constants<CohesiveMtlModel>(k).initial_distance * ((xb - xa) / norm(xb - xa));
+    links.particles.position[2 * k + 1] = xa + links.list.stored<CohesiveMtlModel>(k).initial_distance * ((xb - xa) / norm(xb - xa));
   }
   const LawSettings s = law_settings(Material{});
   ActionBlock out;

@@ -6,13 +6,13 @@
 
 namespace cdem::testing {
 
-// The assembly's links as new links of the paper's model (the material's constants, Eq. 2).
-inline InteractionList intact_links(const Assembly& a, const Material& m) {
+// The assembly's links as new links of the paper's model (the solver derives their constants, Eq. 2).
+inline InteractionList intact_links(const Assembly& a) {
   InteractionList links;
   for (std::size_t k = 0; k < a.links.size(); ++k) {
     const auto [i, j] = a.links[k];
-    links.add<CohesiveMtlModel>(i, j, CohesiveMtlModel::link_constants(a.spheres.radius[i], a.spheres.radius[j],
-                                                                       a.link_distance[k], m),
+    links.add<CohesiveMtlModel>(i, j, CohesiveMtlModel::link_stored(a.spheres.radius[i], a.spheres.radius[j],
+                                                                    a.link_distance[k]),
                                 CohesiveMtlModel::link_history());
   }
   return links;

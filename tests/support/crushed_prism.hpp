@@ -29,7 +29,7 @@ inline Simulation crushed_prism(const SolverOptions& options = {}, int cells_x =
     for (std::size_t i = 0; i < owner.size(); ++i) owner[i] = static_cast<std::uint16_t>((7 * i + 3) % ranks->size());
     domain = Domain(ranks, std::move(owner));
   }
-  return Simulation(particles_of(a, 3900, true), intact_links(a, m), m, options, {low, high}, std::move(domain));
+  return Simulation(particles_of(a, 3900, true), intact_links(a), m, options, {low, high}, std::move(domain));
 }
 
 }  // namespace cdem::testing
