@@ -18,9 +18,9 @@ enum class InteractionState : std::uint8_t {
 
 const char* to_string(InteractionState s);
 
-// Constants of one interaction, fixed when it is created (Eqs. 2, 10-12). The structs the laws
-// compute with are templates on the number type T: double, or eight interactions at once
-// (core/lanes.hpp) on the solver's hot path.
+// Constants of one interaction (Eqs. 2, 10-12), fixed by its radii, its reference distance and the
+// material. The structs the laws compute with are templates on the number type T: double, or eight
+// interactions at once (core/lanes.hpp) on the solver's hot path.
 template <class T>
 struct InteractionConstantsOf {
   T normal_stiffness = 0;   // Kn, N/m
@@ -34,11 +34,9 @@ using InteractionConstants = InteractionConstantsOf<double>;
 
 // The material's factors of Eqs. 2, 10-12, so that an interaction's constants follow from its two
 // radii and its reference distance alone: the solver keeps only that distance and recomputes the
-// rest at each evaluation (40 bytes a link less, docs/performance.md); laws/stiffness.hpp computes them.
+// rest at each evaluation (40 bytes a link less, docs/performance.md; laws/stiffness.hpp).
 struct StiffnessRule {
-  double young_modulus = 0;   // E, Pa
-  double normal_factor = 1;   // (1 + alpha) of Eq. 2 (1 for Fig. 8's runs)
-  double normal_divisor = 1;  // beta (1 + nu) + gamma (1 - alpha nu) of Eq. 2 (1 for Fig. 8's runs)
+  double normal_modulus = 0;  // E (1 + alpha) / (beta (1 + nu) + gamma (1 - alpha nu)) of Eq. 2, Pa (E for Fig. 8's runs)
   double shear_ratio = 0;     // Ks/Kn: (1 - alpha nu)/(1 + nu), or kappa of Fig. 8's runs
   double rolling_factor = 0;  // beta_r E of Eq. 11, Pa
   double plastic_factor = 0;  // eta T of Eq. 12, Pa

@@ -14,12 +14,11 @@ StiffnessRule stiffness_rule(const Material& m) {
   const MicroMacro& mm = m.micro_macro;
   const double nu = m.poisson_ratio;
   StiffnessRule k;
-  k.young_modulus = m.young_modulus;
-  if (m.stiffness_ratio) {  // Fig. 8's identification runs: Kn = E Sint / D_init (x 1 / 1: the same bits)
+  if (m.stiffness_ratio) {  // Fig. 8's identification runs: Kn = E Sint / D_init, Ks = kappa Kn
+    k.normal_modulus = m.young_modulus;
     k.shear_ratio = *m.stiffness_ratio;
   } else {
-    k.normal_factor = 1 + mm.alpha;
-    k.normal_divisor = mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu);
+    k.normal_modulus = m.young_modulus * (1 + mm.alpha) / (mm.beta * (1 + nu) + mm.gamma * (1 - mm.alpha * nu));
     k.shear_ratio = shear_to_normal_ratio(mm, nu);
   }
   k.rolling_factor = m.mtl.beta_r * m.young_modulus;

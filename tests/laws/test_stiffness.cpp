@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/lanes.hpp"
+#include "laws/cohesive_mtl_model.hpp"
 #include "pair_driver.hpp"
 
 namespace cdem::lawtest {
@@ -156,6 +158,33 @@ TEST(StiffnessEq2, LawSettingsCarryTheMaterial) {
   s = law_settings(m);
   EXPECT_FALSE(s.mtl_enabled);
   EXPECT_TRUE(s.carry_rolling_frame);
+}
+
+// The solver recomputes the constants at every evaluation, eight links at once or one at a time:
+// both must give the bits of the one formula, and the link keeps nothing else than D_init.
+TEST(StiffnessEq2, EightAtOnceGiveTheBitsOfOne) {
+  static_assert(constant_rows<CohesiveMtlModel>().values == 1, "a link keeps D_init alone");
+  Material m;
+  m.poisson_ratio = 0.17;
+  const StiffnessRule rule = law_settings(m).stiffness;
+  const auto ra = [](int i) { return 3e-3 + 4.1e-4 * i; };
+  const auto rb = [](int i) { return 6e-3 - 3.7e-4 * i; };  // crosses ra: min takes either side
+  const auto d = [&](int i) { return (ra(i) + rb(i)) * (1 + 0.013 * i); };
+  const InteractionConstantsOf<Lanes> eight =
+      interaction_constants<Lanes>(lanes_of(ra), lanes_of(rb), lanes_of(d), rule);
+  for (int i = 0; i < kLanes; ++i) {
+    const InteractionConstants one = CohesiveMtlModel::constants(CohesiveMtlModel::link_stored(ra(i), rb(i), d(i)),
+                                                                 ra(i), rb(i), law_settings(m));
+    const InteractionConstants from_material = interaction_constants(ra(i), rb(i), d(i), m);
+    for (const InteractionConstants* c : {&one, &from_material}) {
+      EXPECT_EQ(eight.normal_stiffness[i], c->normal_stiffness) << "lane " << i;
+      EXPECT_EQ(eight.shear_stiffness[i], c->shear_stiffness) << "lane " << i;
+      EXPECT_EQ(eight.rolling_stiffness[i], c->rolling_stiffness) << "lane " << i;
+      EXPECT_EQ(eight.plastic_moment[i], c->plastic_moment) << "lane " << i;
+      EXPECT_EQ(eight.interaction_area[i], c->interaction_area) << "lane " << i;
+      EXPECT_EQ(eight.initial_distance[i], c->initial_distance) << "lane " << i;
+    }
+  }
 }
 
 }  // namespace
