@@ -23,7 +23,7 @@ material:
   mtl: {enabled: true, beta_r: 5, eta: 5}
 test:
   type: [compression, tension]
-  strain_rate: 0.5
+  strain_rate: 0.5                 # Ek/Ee 0.9e-3 to 1.35e-3 at the burst before the peak: may warn (0.25/s: < 0.8e-3)
   strain_rate_tension: 0.15        # Ek/Ee 0.67e-3 before the peak (1.2e-3 at 0.2/s)
   stop: {post_peak_stress_ratio: 0.3, max_strain: 0.01}
 targets:

@@ -31,9 +31,10 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
   cmd->callback([opt, ranks] {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
-    const Assembly a = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); }).assembly;
+    Assembly a = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); }).assembly;
+    // One solver is built: the assembly's links go once it holds its own (docs/performance.md).
     Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression),
-                                              ranks);
+                                              ranks, [&a] { release_links(a); });
     sim.run(static_cast<std::uint64_t>(opt->warmup));
     const double communication_before = ranks->seconds();
     const auto t0 = std::chrono::steady_clock::now();

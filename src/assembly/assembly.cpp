@@ -184,6 +184,11 @@ std::vector<std::uint32_t> spatial_order(const SpherePacking& s, const Bounds& b
 
 }  // namespace
 
+void release_links(Assembly& a) {
+  std::vector<std::array<std::uint32_t, 2>>().swap(a.links);  // swap: clear() would keep the capacity
+  std::vector<double>().swap(a.link_distance);
+}
+
 double Assembly::volume() const {
   return (box_max.x - box_min.x) * (box_max.y - box_min.y) * (box_max.z - box_min.z);
 }

@@ -54,6 +54,10 @@ struct Assembly {
   double volume() const;
 };
 
+// Frees the links' arrays (links, link_distance) of an assembly whose links a solver holds and
+// no other will need: 16 bytes a link.
+void release_links(Assembly& assembly);
+
 // Throws InputError when the packing is empty, has a non-positive radius, has no interior DE to
 // count, or cannot reach the coordination with lambda <= 3.
 Assembly assemble(const SpherePacking& packing, const AssemblyOptions& options);

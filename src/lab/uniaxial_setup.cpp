@@ -45,7 +45,8 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
 }
 
 Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate,
-                                    std::shared_ptr<const Communicator> ranks) {
+                                    std::shared_ptr<const Communicator> ranks,
+                                    const std::function<void()>& links_taken) {
   const double length = a.box_max.x - a.box_min.x;
   const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
   const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
@@ -70,6 +71,7 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     if (!held(a.links[k])) continue;  // another rank's: never held here (memory)
     model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
   }
+  if (links_taken) links_taken();
 
   const double speed = 0.5 * strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
   const double sign = direction == LoadDirection::compression ? 1.0 : -1.0;

@@ -28,7 +28,7 @@ namespace cdem {
   Vec3Lanes plastic_rolling_angle = load_rows(v + plastic_rolling_angle_row * kLanes);
 
   // The same templates, in the same order, as cohesive_law does for one link.
-  const PairGeometryOf<Lanes> g = pair_geometry(kin, load_rows(v + normal_row * kLanes));
+  const PairGeometryOf<Lanes> g = pair_geometry(kin);
   const CohesiveTrialOf<Lanes> trial = cohesive_trial(kin, g, con, s, load_row(v + max_opening_row * kLanes),
                                                       load_rows(v + shear_force_row * kLanes));
   const PairActionsOf<Lanes> out = cohesive_actions(kin, g, con, s, trial, rolling_angle, plastic_rolling_angle);
@@ -39,7 +39,6 @@ namespace cdem {
     if (fails[i]) scalar |= 1u << i;
   const LaneMask keep = lanes_of([scalar](int i) { return scalar >> i & 1u; }) == 0;
   store_rows(v + shear_force_row * kLanes, trial.shear_force, keep);
-  store_rows(v + normal_row * kLanes, g.normal, keep);
   store_rows(v + rolling_angle_row * kLanes, rolling_angle, keep);
   store_rows(v + plastic_rolling_angle_row * kLanes, plastic_rolling_angle, keep);
   store_row(v + max_opening_row * kLanes, trial.normal.max_opening, keep);

@@ -11,10 +11,6 @@
 
 namespace cdem {
 
-inline PairGeometry pair_geometry(const PairKinematics& k, const InteractionHistory& h) {
-  return pair_geometry(k, h.normal);
-}
-
 // Advances theta_r and theta_p (rolling_angle, plastic_rolling_angle) by one step and returns the
 // MTL moment Mr (Eqs. 5-9).
 template <class T>
@@ -136,16 +132,15 @@ inline PairActions contact_law(const PairKinematics& k, const PairGeometry& g, c
   if (h.state != InteractionState::contact) {
     h = InteractionHistory{};
     h.state = InteractionState::contact;
-    h.normal = g.normal;
     return pair_actions(g, c.normal_stiffness * (c.initial_distance - g.distance), {}, {});
   }
   return frictional_law(k, g, c, s, h);
 }
 
-// Evaluates the interaction in its current state and updates its history (the normal included).
+// Evaluates the interaction in its current state and updates its history.
 inline PairActions evaluate_interaction(const PairKinematics& k, const InteractionConstants& c,
                                         const LawSettings& s, InteractionHistory& h) {
-  const PairGeometry g = pair_geometry(k, h);
+  const PairGeometry g = pair_geometry(k);
   PairActions out;
   switch (h.state) {
     case InteractionState::intact:
@@ -154,7 +149,6 @@ inline PairActions evaluate_interaction(const PairKinematics& k, const Interacti
     case InteractionState::contact:
     case InteractionState::none: out = contact_law(k, g, c, s, h); break;
   }
-  if (h.state != InteractionState::none) h.normal = g.normal;
   return out;
 }
 

@@ -41,15 +41,14 @@ struct CohesiveMtlModel {
   static constexpr void history_fields(H& h, F&& f) {
     f(h.state);  // flag 0
     f(h.failure);
-    f(h.shear_force);  // value rows 0-2
-    f(h.normal);       // 3-5
-    f(h.rolling_angle);  // 6-8
-    f(h.plastic_rolling_angle);  // 9-11
-    f(h.max_opening);  // 12
+    f(h.shear_force);            // value rows 0-2
+    f(h.rolling_angle);          // 3-5
+    f(h.plastic_rolling_angle);  // 6-8
+    f(h.max_opening);            // 9
   }
   // The rows above, for the eight-at-once code.
-  static constexpr std::size_t shear_force_row = 0, normal_row = 3, rolling_angle_row = 6,
-                               plastic_rolling_angle_row = 9, max_opening_row = 12, failure_flag = 1;
+  static constexpr std::size_t shear_force_row = 0, rolling_angle_row = 3, plastic_rolling_angle_row = 6,
+                               max_opening_row = 9, failure_flag = 1;
 
   // Names of the states (InteractionState order), and how many values each flag may take.
   static constexpr std::array<std::string_view, 5> state_names = {"none", "intact", "damaged", "broken", "contact"};
@@ -82,8 +81,8 @@ struct CohesiveMtlModel {
   // lanes left to evaluate (bit i: interaction i of the block), whose rows it has not touched.
   static unsigned evaluate_lanes(const BlockPairs& pairs, const BlockRows& rows, const Settings& s);
 
-  static double elastic_energy(double distance, const Constants& c, const Settings& s, const History& h) {
-    return interaction_elastic_energy(distance, c, s, h);
+  static double elastic_energy(const Vec3& branch, const Constants& c, const Settings& s, const History& h) {
+    return interaction_elastic_energy(branch, c, s, h);
   }
   static double dissipated_energy(const Constants& c, const Settings& s, const History& h) {
     return normal_dissipated_energy(c, s, h);

@@ -10,9 +10,11 @@ namespace cdem {
 // Normal: 1/2 Fn (D_ref - D) on the current (secant) branch; shear: |Fs|^2 / (2 Ks); MTL: |Mr|^2 / Kr,
 // the stored energy Kr |theta_r|^2 of equal spheres, whose rolling angle is half the relative
 // rotation (docs/model.md 1.7). The MTL of unequal spheres has no potential: this is then an estimate.
-inline double interaction_elastic_energy(double distance, const InteractionConstants& c, const LawSettings& s,
+// branch: from a's centre to b's.
+inline double interaction_elastic_energy(const Vec3& branch, const InteractionConstants& c, const LawSettings& s,
                                          const InteractionHistory& h) {
   double normal_force = 0;
+  const double distance = norm(branch);
   const double delta = distance - c.initial_distance;
   switch (h.state) {
     case InteractionState::intact:
@@ -28,7 +30,7 @@ inline double interaction_elastic_energy(double distance, const InteractionConst
   double energy = -0.5 * normal_force * delta;
   if (c.shear_stiffness > 0) energy += 0.5 * norm2(h.shear_force) / c.shear_stiffness;
   if (s.mtl_enabled && c.rolling_stiffness > 0) {
-    const Vec3 elastic = tangential(h.rolling_angle, h.normal) - h.plastic_rolling_angle;
+    const Vec3 elastic = tangential(h.rolling_angle, branch / distance) - h.plastic_rolling_angle;
     energy += c.rolling_stiffness * norm2(elastic);
   }
   return energy;

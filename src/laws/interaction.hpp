@@ -57,7 +57,6 @@ struct LawSettings {
 // What an interaction remembers between steps. Vectors are in the global frame.
 struct InteractionHistory {
   Vec3 shear_force;            // Fs, the tangential force on b, N
-  Vec3 normal;                 // n at the previous step (zero: not yet evaluated)
   Vec3 rolling_angle;          // theta_r, total rolling vector, rad
   Vec3 plastic_rolling_angle;  // theta_p, irreversible rolling vector, rad (kept normal to n)
   double max_opening = 0;      // kappa, the largest D - D_init reached, m

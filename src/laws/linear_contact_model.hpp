@@ -32,7 +32,6 @@ struct LinearContactModel {
   struct History {
     State state = State::apart;
     Vec3 shear_force;  // Fs on b, N
-    Vec3 normal;       // n at the previous step
   };
   struct Settings {
     double tan_friction = 0;  // tan(Phi_c)
@@ -46,7 +45,6 @@ struct LinearContactModel {
   static constexpr void history_fields(H& h, F&& f) {
     f(h.state);
     f(h.shear_force);
-    f(h.normal);
   }
   static constexpr std::array<std::string_view, 2> state_names = {"none", "contact"};
   static constexpr std::array<std::uint8_t, 1> flag_values = {2};
@@ -69,7 +67,7 @@ struct LinearContactModel {
   // In the step that creates a contact there is no shear increment (the pair was apart at the
   // start of the step).
   static PairActions evaluate(const PairKinematics& k, const Constants& c, const Settings& s, History& h) {
-    const PairGeometry g = pair_geometry(k, h.normal);
+    const PairGeometry g = pair_geometry(k);
     const double overlap = c.contact_distance - g.distance;
     if (overlap < 0) {
       h = {};
@@ -77,19 +75,19 @@ struct LinearContactModel {
     }
     const double normal_force = c.normal_stiffness * overlap;
     if (h.state == State::apart) {
-      h = {State::contact, {}, g.normal};
+      h = {State::contact, {}};
       return pair_actions(g, normal_force, {}, {});
     }
     h.shear_force = cap_shear_force(trial_shear_force(k, g, c.shear_stiffness, h.shear_force),
                                     normal_force * s.tan_friction);
-    h.normal = g.normal;
     return pair_actions(g, normal_force, h.shear_force, {});
   }
 
   // 1/2 Kn overlap^2 + |Fs|^2 / (2 Ks): the whole work of the springs, so that an elastic collision
   // without friction conserves kinetic plus elastic energy.
-  static double elastic_energy(double distance, const Constants& c, const Settings&, const History& h) {
+  static double elastic_energy(const Vec3& branch, const Constants& c, const Settings&, const History& h) {
     if (h.state == State::apart) return 0.0;
+    const double distance = norm(branch);
     const double overlap = std::max(0.0, c.contact_distance - distance);
     double energy = 0.5 * c.normal_stiffness * overlap * overlap;
     if (c.shear_stiffness > 0) energy += 0.5 * norm2(h.shear_force) / c.shear_stiffness;

@@ -22,7 +22,7 @@ namespace cdem {
 template <class M>
 concept InteractionModelPolicy =
     requires(const PairKinematics& k, typename M::Constants c, const typename M::Stored& st, typename M::History h, const typename M::Settings& s,
-             const Material& m, double x, std::uint8_t state) {
+             const Material& m, double x, const Vec3& v, std::uint8_t state) {
       { M::name } -> std::convertible_to<std::string_view>;
       { M::bonded } -> std::convertible_to<bool>;
       { M::settings(m) } -> std::same_as<typename M::Settings>;
@@ -33,7 +33,7 @@ concept InteractionModelPolicy =
       { M::contact_constants(x, x, m) } -> std::same_as<typename M::Constants>;
       { M::link_history() } -> std::same_as<typename M::History>;
       { M::evaluate(k, c, s, h) } -> std::same_as<PairActions>;
-      { M::elastic_energy(x, c, s, h) } -> std::same_as<double>;
+      { M::elastic_energy(v, c, s, h) } -> std::same_as<double>;
       { M::dissipated_energy(c, s, h) } -> std::same_as<double>;
       { M::damage(c, s, h) } -> std::same_as<double>;
       { M::stiffness(c, s) } -> std::same_as<PairStiffness>;

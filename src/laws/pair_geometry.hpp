@@ -9,26 +9,29 @@
 
 namespace cdem {
 
-// Geometry of the pair at t, with the normal of the previous evaluation.
+// Geometry of the pair at t, and its normal at t - dt.
 template <class T>
 struct PairGeometryOf {
   T distance;            // D
   Vec3Of<T> normal;      // n, from a to b
-  Vec3Of<T> normal_old;  // n at the previous step (n itself at the first evaluation)
+  Vec3Of<T> normal_old;  // n at t - dt (n itself for a pair at rest)
   T branch_a;            // ra = Ra + (D - Ra - Rb)/2: a's centre to the contact point (docs/model.md 1.1)
   T branch_b;            // rb = Rb + (D - Ra - Rb)/2, so that ra + rb = D
   Vec3Of<T> spin;        // rotation of the contact frame over the step (shear.hpp frame_spin)
 };
 using PairGeometry = PairGeometryOf<double>;
 
-// stored_normal: n of the previous evaluation, zero before the first one.
+// The normal at t - dt is that of the positions the step came from, x(t) - v dt (the leapfrog step
+// x(t) = x(t - dt) + v dt, to round-off): no interaction keeps its normal between steps (24 bytes a
+// link). A pair at rest or in a common translation has n_old = n exactly.
 template <class T>
-inline PairGeometryOf<T> pair_geometry(const PairKinematicsOf<T>& k, const Vec3Of<T>& stored_normal) {
+inline PairGeometryOf<T> pair_geometry(const PairKinematicsOf<T>& k) {
   const Vec3Of<T> branch = k.position_b - k.position_a;
   const T distance = norm(branch);
   const Vec3Of<T> normal = branch / distance;
   const T half_gap = 0.5 * (distance - k.radius_a - k.radius_b);
-  const Vec3Of<T> normal_old = select(norm2(stored_normal) > 0, stored_normal, normal);
+  const Vec3Of<T> branch_old = branch - (k.velocity_b - k.velocity_a) * k.dt;
+  const Vec3Of<T> normal_old = branch_old / norm(branch_old);
   const T twist = twist_angle(k.angular_velocity_a, k.angular_velocity_b, normal, k.dt);
   return {distance, normal, normal_old, k.radius_a + half_gap, k.radius_b + half_gap,
           frame_spin(normal_old, normal, twist)};

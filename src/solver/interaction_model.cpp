@@ -52,8 +52,8 @@ class ModelAdapter final : public InteractionModel {
     return M::stiffness(list.constants<M>(k, radius, settings_), settings_);
   }
   double elastic_energy(const InteractionList& list, std::size_t k, const Radii& radius,
-                        double distance) const override {
-    return M::elastic_energy(distance, list.constants<M>(k, radius, settings_), settings_, list.history<M>(k));
+                        const Vec3& branch) const override {
+    return M::elastic_energy(branch, list.constants<M>(k, radius, settings_), settings_, list.history<M>(k));
   }
   double dissipated_energy(const InteractionList& list, std::size_t k, const Radii& radius) const override {
     return M::dissipated_energy(list.constants<M>(k, radius, settings_), settings_, list.history<M>(k));

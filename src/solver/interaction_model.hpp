@@ -47,7 +47,7 @@ class InteractionModel {
   using Radii = std::vector<double>;
   virtual PairStiffness stiffness(const InteractionList& list, std::size_t k, const Radii& radius) const = 0;
   virtual double elastic_energy(const InteractionList& list, std::size_t k, const Radii& radius,
-                                double distance) const = 0;
+                                const Vec3& branch) const = 0;  // branch: b's centre less a's
   virtual double dissipated_energy(const InteractionList& list, std::size_t k, const Radii& radius) const = 0;
   // Why the list's records are not this model's ("" when they are): its layout, a flag out of range.
   virtual std::string misfit(const InteractionList& list) const = 0;

@@ -182,8 +182,9 @@ void Simulation::lend_snapshot(const std::function<void(const SimulationSnapshot
 
 // The lists just set: what this rank counts, how the threads share them, the ghosts they need.
 void Simulation::adopt_lists() {
-  link_counted_ = domain_.counted(links_);
-  candidate_counted_ = domain_.counted(candidates_);
+  // One rank counts everything: no flags then (a byte a link).
+  link_counted_ = domain_.distributed() ? domain_.counted(links_) : std::vector<std::uint8_t>{};
+  candidate_counted_ = domain_.distributed() ? domain_.counted(candidates_) : std::vector<std::uint8_t>{};
   forget_sweeps();
   const InteractionList* lists[] = {&links_, &candidates_};
   domain_.plan_ghosts(particles_.size(), lists, 2);
@@ -317,7 +318,6 @@ void Simulation::rebuild_candidates() {
   if (domain_.distributed()) {
     adopt_lists();  // new ghosts, and their velocities
   } else {
-    candidate_counted_.assign(candidates_.size(), 1);
     forget_sweeps(false);
   }
 }
@@ -466,13 +466,14 @@ void Simulation::measure_energy() {
 std::size_t Simulation::active_contacts() const {
   std::int64_t n[] = {0};
   for (std::size_t k = 0; k < candidates_.size(); ++k)
-    n[0] += candidate_counted_[k] && model_->is_contact(candidates_.state(k));
+    n[0] += counts(candidate_counted_, k) && model_->is_contact(candidates_.state(k));
   domain_.comm().sum(n);
   return static_cast<std::size_t>(n[0]);
 }
 
 std::size_t Simulation::link_count() const {
-  std::int64_t n[] = {static_cast<std::int64_t>(std::count(link_counted_.begin(), link_counted_.end(), 1))};
+  std::int64_t n[] = {link_counted_.empty() ? static_cast<std::int64_t>(links_.size())
+                                            : static_cast<std::int64_t>(std::count(link_counted_.begin(), link_counted_.end(), 1))};
   domain_.comm().sum(n);
   return static_cast<std::size_t>(n[0]);
 }
@@ -481,9 +482,9 @@ double Simulation::elastic_energy() const {
   ExactSum e;
   for (const auto& [list, counted] : {std::pair{&links_, &link_counted_}, std::pair{&candidates_, &candidate_counted_}})
     for (std::size_t k = 0; k < list->size(); ++k) {
-      if (!(*counted)[k]) continue;
-      const double d = norm(particles_.position[list->b[k]] - particles_.position[list->a[k]]);
-      e.add(model_->elastic_energy(*list, k, particles_.radius, d));
+      if (!counts(*counted, k)) continue;
+      const Vec3 branch = particles_.position[list->b[k]] - particles_.position[list->a[k]];
+      e.add(model_->elastic_energy(*list, k, particles_.radius, branch));
     }
   domain_.sum(&e, 1);
   return e.value();
@@ -492,7 +493,7 @@ double Simulation::elastic_energy() const {
 double Simulation::dissipated_energy() const {
   ExactSum e;
   for (std::size_t k = 0; k < links_.size(); ++k)
-    if (link_counted_[k]) e.add(model_->dissipated_energy(links_, k, particles_.radius));
+    if (counts(link_counted_, k)) e.add(model_->dissipated_energy(links_, k, particles_.radius));
   domain_.sum(&e, 1);
   return e.value();
 }

@@ -159,7 +159,8 @@ class Simulation {
 
   Particles particles_;
   InteractionList links_, candidates_;
-  std::vector<std::uint8_t> link_counted_, candidate_counted_;  // 1: this rank counts it
+  std::vector<std::uint8_t> link_counted_, candidate_counted_;  // 1: this rank counts it (empty: one rank, all)
+  static bool counts(const std::vector<std::uint8_t>& counted, std::size_t k) { return counted.empty() || counted[k]; }
   LawSweepPlans link_sweeps_, candidate_sweeps_;  // how the law phase's threads share each list
   Domain domain_;
   std::vector<std::uint32_t> shared_;

@@ -107,7 +107,7 @@ struct PairDriver {
     const Vec3 du_b = centre + rotate(position_b - centre, w) - position_b;
     return move(du_a, du_b, w, w);
   }
-  double elastic_energy() const { return interaction_elastic_energy(distance(), constants, settings, history); }
+  double elastic_energy() const { return interaction_elastic_energy(position_b - position_a, constants, settings, history); }
 };
 
 // A cohesive link created at t = 0, stress-free at D_init = Ra + Rb + gap.
@@ -127,9 +127,6 @@ inline PairDriver cohesive_pair(double ra, double rb, double gap = kGap, const M
   p.constants = interaction_constants(ra, rb, ra + rb + gap, m);
   p.settings = law_settings(m);
   p.history.state = InteractionState::intact;
-  // Created at t = 0 with its normal: the first step's change of n then counts (the carry and the
-  // (ra - rb)(n - n') rolling term). A zero normal would make the law take n_old = n on step 1.
-  p.history.normal = p.normal();
   return p;
 }
 

@@ -47,7 +47,6 @@ TEST(ContactLaw, CreationStepHasNoShearOrRollingIncrement) {
   EXPECT_EQ(norm(p.history.rolling_angle), 0.0);
   EXPECT_EQ(norm(p.history.plastic_rolling_angle), 0.0);
   EXPECT_EQ(p.history.failure, FailureMode::none);
-  EXPECT_LT(relative_gap(p.history.normal, p.normal(), 1.0), 1e-15);
   // The next step accumulates: pure tangential slide by 1e-8 m gives |Fs| = Ks 1e-8.
   const Vec3 t = cross(p.normal(), {0, 0, 1});
   p.step(1e-8 * t);
@@ -75,7 +74,7 @@ TEST(ContactLaw, NoTensionAndDeletedWhenApart) {
       EXPECT_EQ(p.history.state, InteractionState::none) << "deleted as soon as D > Ra + Rb";
       EXPECT_EQ(norm(p.actions.force_b), 0.0);
       EXPECT_EQ(norm(p.actions.torque_a) + norm(p.actions.torque_b), 0.0);
-      EXPECT_EQ(norm(p.history.shear_force) + norm(p.history.rolling_angle) + norm(p.history.normal), 0.0);
+      EXPECT_EQ(norm(p.history.shear_force) + norm(p.history.rolling_angle), 0.0);
     }
   }
   EXPECT_TRUE(deleted);

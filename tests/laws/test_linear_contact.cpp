@@ -79,7 +79,7 @@ TEST(LinearContact, NormalForceIsKnTimesTheOverlapBothWays) {
   // Elastic: the work done compressing is 1/2 Kn overlap^2, the energy the model reports, and
   // unloading gives it all back.
   const double spring = 0.5 * p.c.normal_stiffness * overlap * overlap;
-  EXPECT_NEAR(Model::elastic_energy(p.position_b.x, p.c, p.s, p.h), spring, 1e-9 * spring);
+  EXPECT_NEAR(Model::elastic_energy(Vec3{p.position_b.x, 0, 0}, p.c, p.s, p.h), spring, 1e-9 * spring);
   EXPECT_NEAR(p.work, spring, 1e-3 * spring);  // the trapezoid rule on a linear force is exact but
                                                // for the step that entered contact
   for (int i = 0; i < 30; ++i) p.move_b({0.1e-6, 0, 0});

@@ -19,13 +19,19 @@ namespace {
 constexpr double kDt = 4e-7;
 
 enum class Case { elastic, compression, secant, envelope, plastic_rolling, tensile_failure, shear_failure,
-                  first_step, broken, contact, count };
+                  at_rest, broken, contact, count };
 
 struct Links {
   Particles particles;
   InteractionList list;
   std::vector<Case> cases;
 };
+
+// The normal of link k at its particles' positions.
+Vec3 normal_of(const Links& l, std::size_t k) {
+  const Vec3 d = l.particles.position[2 * k + 1] - l.particles.position[2 * k];
+  return d / norm(d);
+}
 
 // Link k joins particles 2k and 2k+1, so that every link has kinematics of its own.
 Links random_links(std::size_t n, std::uint64_t seed) {
@@ -55,8 +61,6 @@ Links random_links(std::size_t n, std::uint64_t seed) {
                                 : (c == Case::envelope ? u(h.max_opening, 0.99 * dmax) : u(1.0, 1.2) * dmax);
     }
     const Vec3 n_now = unit(), xa{u(-1, 1), u(-1, 1), u(-1, 1)};
-    const Vec3 n_before = n_now + 1e-5 * unit();
-    h.normal = c == Case::first_step ? Vec3{} : n_before / norm(n_before);  // the previous step's normal
     const double strength = con.interaction_area * s.cohesion;
     h.shear_force = tangential(unit(), n_now) * ((c == Case::shear_failure ? u(1.05, 1.5) : u(0, 0.8)) * strength);
     const double yield = con.plastic_moment / con.rolling_stiffness;
@@ -69,6 +73,7 @@ Links random_links(std::size_t n, std::uint64_t seed) {
     out.particles.add(xa, ra, 2400);
     out.particles.add(xa + (d0 + delta) * n_now, rb, 2400);
     for (std::size_t i = out.particles.size() - 2; i < out.particles.size(); ++i) {
+      if (c == Case::at_rest) continue;  // n_old = n exactly
       out.particles.velocity[i] = 1e-3 * unit();
       out.particles.angular_velocity[i] = 0.1 * unit();
     }
@@ -114,7 +119,6 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_EQ(x.state, y.state) << at;
       EXPECT_EQ(x.failure, y.failure) << at;
       EXPECT_TRUE(same(x.shear_force, y.shear_force, "shear force" + at));
-      EXPECT_TRUE(same(x.normal, y.normal, "normal" + at));
       EXPECT_TRUE(same(x.rolling_angle, y.rolling_angle, "rolling angle" + at));
       EXPECT_TRUE(same(x.plastic_rolling_angle, y.plastic_rolling_angle, "plastic rolling angle" + at));
       EXPECT_TRUE(same(x.max_opening, y.max_opening, "max opening" + at));
@@ -122,7 +126,7 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_a, i), ActionBlock::at(scalar_out.torque_a, i), "torque on a" + at));
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_b, i), ActionBlock::at(scalar_out.torque_b, i), "torque on b" + at));
       const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k, start.particles.radius, law_settings(Material{}));  // |Mr| = Mplas after a yield
-      const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, y.normal) - y.plastic_rolling_angle);
+      const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, normal_of(start, k)) - y.plastic_rolling_angle);
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
     }
