@@ -1,44 +1,62 @@
 #include "solver/time_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace cdem {
 
-double critical_time_step(const Particles& p, const InteractionList* const* lists, int n_lists,
-                          const InteractionModel& model, const std::vector<std::uint32_t>* subset) {
-  const std::size_t n = p.size();
-  std::vector<Vec3> k_trans(n), k_rot(n);
+namespace {
+
+// One of the two sums of the step's formula per particle and axis over the interactions of the lists:
+// K^t (rotational false) or K^r (true). Each sum has one order, the lists', whatever the pass.
+void stiffness_sums(std::vector<Vec3>& k, bool rotational, const Particles& p, const InteractionList* const* lists,
+                    int n_lists, const InteractionModel& model) {
+  std::fill(k.begin(), k.end(), Vec3{});
   for (int l = 0; l < n_lists; ++l) {
     const InteractionList& list = *lists[l];
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::uint32_t ia = list.a[k], ib = list.b[k];
+    for (std::size_t q = 0; q < list.size(); ++q) {
+      const std::uint32_t ia = list.a[q], ib = list.b[q];
       const Vec3 branch = p.position[ib] - p.position[ia];
       const double d = norm(branch);
       // A candidate that touches becomes a contact at its next evaluation: count it already.
-      if (list.state(k) == 0 && d > p.radius[ia] + p.radius[ib]) continue;
+      if (list.state(q) == 0 && d > p.radius[ia] + p.radius[ib]) continue;
       const Vec3 nrm = branch / d;
       const double half_gap = 0.5 * (d - p.radius[ia] - p.radius[ib]);
-      const PairStiffness c = model.stiffness(list, k, p.radius);
-      const double kr = c.rolling;
+      const PairStiffness c = model.stiffness(list, q, p.radius);
+      const double ra = p.radius[ia] + half_gap, rb = p.radius[ib] + half_gap;
       for (int ax = 0; ax < 3; ++ax) {
         const double n2 = nrm[ax] * nrm[ax];
-        const double kt = (c.normal - c.shear) * n2 + c.shear;
-        k_trans[ia][ax] += kt;
-        k_trans[ib][ax] += kt;
-        const double ra = p.radius[ia] + half_gap, rb = p.radius[ib] + half_gap;
-        k_rot[ia][ax] += (c.shear * ra * ra + kr) * (1 - n2);
-        k_rot[ib][ax] += (c.shear * rb * rb + kr) * (1 - n2);
+        if (rotational) {
+          k[ia][ax] += (c.shear * ra * ra + c.rolling) * (1 - n2);
+          k[ib][ax] += (c.shear * rb * rb + c.rolling) * (1 - n2);
+        } else {
+          const double kt = (c.normal - c.shear) * n2 + c.shear;
+          k[ia][ax] += kt;
+          k[ib][ax] += kt;
+        }
       }
     }
   }
-  double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
+}
+
+}  // namespace
+
+// Two passes over the interactions, one per sum, so that one Vec3 a particle is held, not two
+// (24 bytes a DE at the solver's peak of memory, docs/performance.md).
+double critical_time_step(const Particles& p, const InteractionList* const* lists, int n_lists,
+                          const InteractionModel& model, const std::vector<std::uint32_t>* subset) {
+  const std::size_t n = p.size();
   const std::size_t m = subset ? subset->size() : n;
-  for (std::size_t q = 0; q < m; ++q) {
-    const std::size_t i = subset ? (*subset)[q] : q;
-    for (int ax = 0; ax < 3; ++ax) {
-      if (k_trans[i][ax] > 0) ratio = std::min(ratio, p.mass[i] / k_trans[i][ax]);
-      if (k_rot[i][ax] > 0) ratio = std::min(ratio, p.inertia[i] / k_rot[i][ax]);
+  std::vector<Vec3> k(n);
+  double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
+  for (bool rotational : {false, true}) {
+    stiffness_sums(k, rotational, p, lists, n_lists, model);
+    const std::vector<double>& inertia = rotational ? p.inertia : p.mass;
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t i = subset ? (*subset)[q] : q;
+      for (int ax = 0; ax < 3; ++ax)
+        if (k[i][ax] > 0) ratio = std::min(ratio, inertia[i] / k[i][ax]);
     }
   }
   return std::sqrt(2.0) * std::sqrt(ratio);
