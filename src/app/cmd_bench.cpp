@@ -32,9 +32,11 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
     apply_threads(opt->common);
     const Case c = load_case(opt->file, opt->common.overrides);
     Assembly a = with_case_context(c, opt->common.overrides, [&] { return build_specimen(c); }).assembly;
-    // One solver is built: the assembly's links go once it holds its own (docs/performance.md).
-    Simulation sim = make_uniaxial_simulation(a, c, LoadDirection::compression, strain_rate(c, a, TestKind::compression),
-                                              ranks, [&a] { release_links(a); });
+    // The bench measures nothing on the assembly: the solver takes it apart as it is built.
+    const std::size_t particles = a.spheres.size();
+    const double lambda = a.lambda, coordination = a.coordination;
+    const double rate = strain_rate(c, a, TestKind::compression);
+    Simulation sim = make_uniaxial_simulation(std::move(a), c, LoadDirection::compression, rate, ranks);
     sim.run(static_cast<std::uint64_t>(opt->warmup));
     const double communication_before = ranks->seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -61,7 +63,7 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
                        "bench: seconds (warm-up included): detection {:.3f}, laws and sums {:.3f}, zeroing {:.3f}, integration {:.3f}\n"
                        "bench: the links' law phase on the first rank: {} threads, {} boundary particles, {} of {} "
                        "blocks with one, {} slots ({:.1f} MB)\n",
-               sim.time_step(), sim.critical_time_step(), a.lambda, a.coordination,
+               sim.time_step(), sim.critical_time_step(), lambda, coordination,
                broken, t.detection, t.laws, t.zero_and_energy, t.integration, sweep.ranges(), sweep.boundary_particles(),
                sweep.held_blocks(), link_blocks(sweep.planned_size()), sweep.slots(),
                static_cast<double>(sweep.slots()) * 2 * sizeof(Vec3) / 1e6);
@@ -70,11 +72,11 @@ void add_bench_command(CLI::App& app, Ranks ranks) {
                "\"exchanged_bytes_per_step\":{},\"communication_s\":{:.6g},\"peak_memory_bytes\":{},"
                "\"peak_memory_per_rank_bytes\":{:.0f},\"memory_per_particle_bytes\":{:.0f},"
                "\"wall_s\":{:.6g},\"particle_steps_per_s\":{:.6g},\"link_updates_per_s\":{:.6g}}}\n",
-               a.spheres.size(), links, opt->steps, omp_get_max_threads(), sim.threads().threads(),
+               particles, links, opt->steps, omp_get_max_threads(), sim.threads().threads(),
                sim.threads().changes(), ranks->size(), shared[0],
-               static_cast<double>(shared[0]) / static_cast<double>(a.spheres.size()), shared[1], slowest[1], shared[2],
-               slowest[2], static_cast<double>(shared[2]) / static_cast<double>(a.spheres.size()), wall,
-               static_cast<double>(a.spheres.size()) * steps / wall, static_cast<double>(links) * steps / wall);
+               static_cast<double>(shared[0]) / static_cast<double>(particles), shared[1], slowest[1], shared[2],
+               slowest[2], static_cast<double>(shared[2]) / static_cast<double>(particles), wall,
+               static_cast<double>(particles) * steps / wall, static_cast<double>(links) * steps / wall);
   });
 }
 

@@ -44,9 +44,11 @@ SolverOptions solver_options(const SolverConfig& config, const Assembly& a) {
   return o;
 }
 
-Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate,
-                                    std::shared_ptr<const Communicator> ranks,
-                                    const std::function<void()>& links_taken) {
+namespace {
+
+// consumed: the same assembly as `a`, whose parts are freed as soon as they are taken (or null).
+Simulation uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate,
+                               std::shared_ptr<const Communicator> ranks, Assembly* consumed) {
   const double length = a.box_max.x - a.box_min.x;
   const bool has_low = std::count(a.group.begin(), a.group.end(), platen_low_x) > 0;
   const bool has_high = std::count(a.group.begin(), a.group.end(), platen_high_x) > 0;
@@ -54,12 +56,6 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     throw InputError(fmt::format("{}: specimen.platen_thickness = {} m: each end of the {:.4g} m specimen needs a "
                                  "layer of DEs and a specimen between them; expected 0 < 2 x thickness < {:.4g} m "
                                  "with DEs in both layers", c.file, c.specimen.platen_thickness, length, length));
-  const double rho = c.material.density / a.compactness;
-  Particles p;
-  p.reserve(a.spheres.size());
-  for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
-  // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
-  for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
   const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
   Domain domain;
   if (ranks && ranks->size() > 1) domain = Domain::bisected(ranks, a.spheres.centre);
@@ -71,9 +67,19 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     if (!held(a.links[k])) continue;  // another rank's: never held here (memory)
     model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
   }
-  if (links_taken) links_taken();
+  if (consumed) release_links(*consumed);
+  // The particles after the links, so that the assembly's links and the solver's are not both
+  // held beside them.
+  const double rho = c.material.density / a.compactness;
+  Particles p;
+  p.reserve(a.spheres.size());
+  for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
+  // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
+  for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
 
   const double speed = 0.5 * strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
+  const SolverOptions options = solver_options(c.solver, a);
+  if (consumed) *consumed = Assembly{};
   const double sign = direction == LoadDirection::compression ? 1.0 : -1.0;
   VelocityGroup low, high;
   low.velocity = {sign * speed, 0, 0};
@@ -83,8 +89,19 @@ Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDir
     g->prescribe[1] = g->prescribe[2] = fixed;
     g->fix_rotation = fixed;
   }
-  return Simulation(std::move(p), std::move(links), c.material, solver_options(c.solver, a), {low, high},
-                    std::move(domain));
+  return Simulation(std::move(p), std::move(links), c.material, options, {low, high}, std::move(domain));
+}
+
+}  // namespace
+
+Simulation make_uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirection direction, double strain_rate,
+                                    std::shared_ptr<const Communicator> ranks) {
+  return uniaxial_simulation(a, c, direction, strain_rate, std::move(ranks), nullptr);
+}
+
+Simulation make_uniaxial_simulation(Assembly&& a, const LabCase& c, LoadDirection direction, double strain_rate,
+                                    std::shared_ptr<const Communicator> ranks) {
+  return uniaxial_simulation(a, c, direction, strain_rate, std::move(ranks), &a);
 }
 
 }  // namespace cdem

@@ -1,6 +1,5 @@
 // A specimen between two DE platens moving along x at opposite velocities (docs/model.md 2).
 #pragma once
-#include <functional>
 #include <string>
 
 #include "assembly/assembly.hpp"
@@ -39,12 +38,13 @@ double quasi_static_elastic_rate(const LabCase& c, double net_length, double kin
 // platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (CHOICE of
 // docs/model.md 2: a lubricated platen) or both held (test.platen_lateral: fixed). ranks: the MPI
 // ranks that share it, the parts of a recursive coordinate bisection (solver/bisection.hpp); one when null.
-// links_taken: called once the solver's links are built from the assembly's, before the solver
-// starts, so that a caller that needs them no more can free them (release_links) before the
-// solver's own peak of memory; the assembly's links are not read after it.
 Simulation make_uniaxial_simulation(const Assembly& assembly, const LabCase& c, LoadDirection direction,
-                                    double strain_rate, std::shared_ptr<const Communicator> ranks = nullptr,
-                                    const std::function<void()>& links_taken = {});
+                                    double strain_rate, std::shared_ptr<const Communicator> ranks = nullptr);
+// The same from an assembly nothing else needs: its links are freed once the solver's are built
+// from them, the rest once the particles are, before the solver starts (its peak of memory then
+// holds none of the assembly; `assembly` is left empty).
+Simulation make_uniaxial_simulation(Assembly&& assembly, const LabCase& c, LoadDirection direction, double strain_rate,
+                                    std::shared_ptr<const Communicator> ranks = nullptr);
 
 SolverOptions solver_options(const SolverConfig& config, const Assembly& assembly);
 

@@ -31,6 +31,27 @@ TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {
   EXPECT_NEAR(g.area * (a.box_max.x - a.box_min.x), a.specimen_volume, 1e-15);
 }
 
+// The bench's solver takes the assembly apart as it builds itself: the same solver, step for
+// step, with nothing of the assembly left behind.
+TEST(LabUniaxial, ASolverFromAConsumedAssemblyIsTheSame) {
+  Case c;
+  c.specimen.platen_thickness = 0.015;
+  c.test.strain_rate = 0.1;
+  const Assembly a = small_prism(0.015);
+  Assembly taken = a;
+  Simulation kept = make_uniaxial_simulation(a, c, LoadDirection::compression, c.test.strain_rate);
+  Simulation consumed = make_uniaxial_simulation(std::move(taken), c, LoadDirection::compression, c.test.strain_rate);
+  EXPECT_EQ(taken.spheres.size() + taken.links.size() + taken.link_distance.size() + taken.group.size(), 0u);
+  ASSERT_GT(a.links.size(), 0u);
+  EXPECT_EQ(consumed.link_count(), a.links.size());
+  EXPECT_EQ(consumed.time_step(), kept.time_step());
+  kept.run(50);
+  consumed.run(50);
+  for (std::size_t i = 0; i < a.spheres.size(); ++i)
+    ASSERT_EQ(consumed.particles().position[i], kept.particles().position[i]) << "particle " << i;
+  EXPECT_NE(kept.particles().position[0], a.spheres.centre[0]) << "the platens must have moved";
+}
+
 TEST(LabUniaxial, TensionTakesItsOwnRateAndFixedPlatensHoldLateralMotionAndRotation) {
   Case c;
   c.specimen.platen_thickness = 0.015;
