@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/floating_point.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
 #else
   const cdem::Ranks ranks = cdem::serial_communicator();
 #endif
+  cdem::fix_allocator_thresholds();  // after MPI's start, which may set them, before the first large array
   const bool several = ranks->size() > 1;
   const std::string who = several ? fmt::format("cdem (rank {} of {})", ranks->rank(), ranks->size()) : "cdem";
   CLI::App app{"cdem " CDEM_VERSION ": Discrete Element simulation of concrete with a Moment Transfer Law "

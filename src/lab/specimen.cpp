@@ -6,7 +6,6 @@
 
 #include "core/clock.hpp"
 #include "core/error.hpp"
-#include "core/free_memory.hpp"
 #include "io/packing_csv.hpp"
 #include "lab/specimen_mesh.hpp"
 
@@ -56,10 +55,6 @@ SpecimenBuild assemble_specimen(const SpecimenPacking& p) {
   return b;
 }
 
-SpecimenBuild build_specimen(const LabCase& c) {
-  SpecimenBuild b = assemble_specimen(pack_specimen(c));
-  return_free_memory();  // what the packing and the assembly freed: the solver's peak is then its own
-  return b;
-}
+SpecimenBuild build_specimen(const LabCase& c) { return assemble_specimen(pack_specimen(c)); }
 
 }  // namespace cdem
