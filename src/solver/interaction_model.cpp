@@ -16,7 +16,7 @@ class ModelAdapter final : public InteractionModel {
   static_assert(M::state_names.size() == M::flag_values[0], "state_names: one name per value of the state");
 
  public:
-  explicit ModelAdapter(const Material& m) : material_(m), settings_(M::settings(m)), layout_(layout_of<M>()) {}
+  explicit ModelAdapter(const Material& m) : settings_(M::settings(m)), layout_(layout_of<M>()) {}
 
   std::string_view name() const override { return M::name; }
   bool bonded() const override { return M::bonded; }
@@ -76,7 +76,6 @@ class ModelAdapter final : public InteractionModel {
   }
 
  private:
-  Material material_;
   typename M::Settings settings_;
   InteractionLayout layout_;
 };
