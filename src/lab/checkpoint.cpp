@@ -18,7 +18,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 7;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 8;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 

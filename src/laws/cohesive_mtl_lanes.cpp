@@ -24,14 +24,13 @@ namespace cdem {
   const InteractionConstantsOf<Lanes> con =
       interaction_constants<Lanes>(kin.radius_a, kin.radius_b, load_row(rows.constants), s.stiffness);
   double* const v = rows.values;
-  Vec3Lanes rolling_angle = load_rows(v + rolling_angle_row * kLanes);
-  Vec3Lanes plastic_rolling_angle = load_rows(v + plastic_rolling_angle_row * kLanes);
+  Vec3Lanes elastic_rolling_angle = load_rows(v + elastic_rolling_angle_row * kLanes);
 
   // The same templates, in the same order, as cohesive_law does for one link.
   const PairGeometryOf<Lanes> g = pair_geometry(kin);
   const CohesiveTrialOf<Lanes> trial = cohesive_trial(kin, g, con, s, load_row(v + max_opening_row * kLanes),
                                                       load_rows(v + shear_force_row * kLanes));
-  const PairActionsOf<Lanes> out = cohesive_actions(kin, g, con, s, trial, rolling_angle, plastic_rolling_angle);
+  const PairActionsOf<Lanes> out = cohesive_actions(kin, g, con, s, trial, elastic_rolling_angle);
 
   // A link that fails in this step is left to the scalar law, from its untouched history.
   const LaneMask fails = trial.normal.broken || trial.shear_failure;
@@ -39,8 +38,7 @@ namespace cdem {
     if (fails[i]) scalar |= 1u << i;
   const LaneMask keep = lanes_of([scalar](int i) { return scalar >> i & 1u; }) == 0;
   store_rows(v + shear_force_row * kLanes, trial.shear_force, keep);
-  store_rows(v + rolling_angle_row * kLanes, rolling_angle, keep);
-  store_rows(v + plastic_rolling_angle_row * kLanes, plastic_rolling_angle, keep);
+  store_rows(v + elastic_rolling_angle_row * kLanes, elastic_rolling_angle, keep);
   store_row(v + max_opening_row * kLanes, trial.normal.max_opening, keep);
   for (int i = 0; i < kLanes; ++i)
     if (keep[i])

@@ -11,35 +11,29 @@
 
 namespace cdem {
 
-// Advances theta_r and theta_p (rolling_angle, plastic_rolling_angle) by one step and returns the
-// MTL moment Mr (Eqs. 5-9).
+// Advances theta_e = theta_r - theta_p (elastic_rolling_angle) by one step and returns the MTL
+// moment Mr (Eqs. 5-9). theta_r and theta_p each follow dtheta_r and the frame linearly, so their
+// difference takes the same carry and increment (docs/model.md 1.7).
 template <class T>
 inline Vec3Of<T> advance_rolling(const PairKinematicsOf<T>& k, const PairGeometryOf<T>& g,
-                                 const InteractionConstantsOf<T>& c, const LawSettings& s, Vec3Of<T>& rolling_angle,
-                                 Vec3Of<T>& plastic_rolling_angle) {
-  Vec3Of<T> total = rolling_angle;
-  Vec3Of<T> plastic = plastic_rolling_angle;
-  if (s.carry_rolling_frame) {
-    total = carry_with_spin(total, g.spin);
-    plastic = carry_with_spin(plastic, g.spin);
-  }
-  total += rolling_increment(g.normal_old, g.normal, g.branch_a, g.branch_b, k.angular_velocity_a,
-                             k.angular_velocity_b, k.dt);
-  const RollingResultOf<T> r = rolling_moment(tangential(total, g.normal), tangential(plastic, g.normal),
-                                              c.rolling_stiffness, c.plastic_moment);
-  rolling_angle = total;
-  plastic_rolling_angle = r.plastic_rolling_angle;
+                                 const InteractionConstantsOf<T>& c, const LawSettings& s,
+                                 Vec3Of<T>& elastic_rolling_angle) {
+  Vec3Of<T> elastic = elastic_rolling_angle;
+  if (s.carry_rolling_frame) elastic = carry_with_spin(elastic, g.spin);
+  elastic += rolling_increment(g.normal_old, g.normal, g.branch_a, g.branch_b, k.angular_velocity_a,
+                               k.angular_velocity_b, k.dt);
+  const RollingResultOf<T> r = rolling_moment(elastic, g.normal, c.rolling_stiffness, c.plastic_moment);
+  elastic_rolling_angle = r.elastic_rolling_angle;
   return r.moment;
 }
 inline Vec3 advance_rolling(const PairKinematics& k, const PairGeometry& g, const InteractionConstants& c,
                             const LawSettings& s, InteractionHistory& h) {
-  return advance_rolling(k, g, c, s, h.rolling_angle, h.plastic_rolling_angle);
+  return advance_rolling(k, g, c, s, h.elastic_rolling_angle);
 }
 
 inline void reset_friction_history(InteractionHistory& h) {
   h.shear_force = {};
-  h.rolling_angle = {};
-  h.plastic_rolling_angle = {};
+  h.elastic_rolling_angle = {};
 }
 
 // Compression and Coulomb friction about a reference distance, the law of a broken link
@@ -88,10 +82,8 @@ inline CohesiveTrialOf<T> cohesive_trial(const PairKinematicsOf<T>& k, const Pai
 template <class T>
 inline PairActionsOf<T> cohesive_actions(const PairKinematicsOf<T>& k, const PairGeometryOf<T>& g,
                                          const InteractionConstantsOf<T>& c, const LawSettings& s,
-                                         const CohesiveTrialOf<T>& trial, Vec3Of<T>& rolling_angle,
-                                         Vec3Of<T>& plastic_rolling_angle) {
-  const Vec3Of<T> moment =
-      s.mtl_enabled ? advance_rolling(k, g, c, s, rolling_angle, plastic_rolling_angle) : Vec3Of<T>{};
+                                         const CohesiveTrialOf<T>& trial, Vec3Of<T>& elastic_rolling_angle) {
+  const Vec3Of<T> moment = s.mtl_enabled ? advance_rolling(k, g, c, s, elastic_rolling_angle) : Vec3Of<T>{};
   return pair_actions(g, trial.normal.normal_force, trial.shear_force, moment);
 }
 
@@ -105,8 +97,7 @@ inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, 
     h.state = InteractionState::broken;
     h.failure = trial.normal.broken ? FailureMode::tensile : FailureMode::shear;
     h.max_opening = trial.normal.max_opening;
-    h.rolling_angle = {};
-    h.plastic_rolling_angle = {};
+    h.elastic_rolling_angle = {};
     const double overlap = c.initial_distance - g.distance;
     const double normal_force = overlap > 0 ? c.normal_stiffness * overlap : 0.0;
     h.shear_force = cap_shear_force(trial.shear_force, normal_force * s.tan_friction_contact);
@@ -118,7 +109,7 @@ inline PairActions cohesive_law(const PairKinematics& k, const PairGeometry& g, 
   h.max_opening = trial.normal.max_opening;
   h.state = trial.normal.damaged ? InteractionState::damaged : InteractionState::intact;
   h.shear_force = trial.shear_force;
-  return cohesive_actions(k, g, c, s, trial, h.rolling_angle, h.plastic_rolling_angle);
+  return cohesive_actions(k, g, c, s, trial, h.elastic_rolling_angle);
 }
 
 // A pair that was never linked: a contact exists while D <= Ra + Rb (lambda = 1). In the step that

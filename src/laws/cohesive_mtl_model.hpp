@@ -42,13 +42,12 @@ struct CohesiveMtlModel {
     f(h.state);  // flag 0
     f(h.failure);
     f(h.shear_force);            // value rows 0-2
-    f(h.rolling_angle);          // 3-5
-    f(h.plastic_rolling_angle);  // 6-8
-    f(h.max_opening);            // 9
+    f(h.elastic_rolling_angle);  // 3-5
+    f(h.max_opening);            // 6
   }
   // The rows above, for the eight-at-once code.
-  static constexpr std::size_t shear_force_row = 0, rolling_angle_row = 3, plastic_rolling_angle_row = 6,
-                               max_opening_row = 9, failure_flag = 1;
+  static constexpr std::size_t shear_force_row = 0, elastic_rolling_angle_row = 3, max_opening_row = 6,
+                               failure_flag = 1;
 
   // Names of the states (InteractionState order), and how many values each flag may take.
   static constexpr std::array<std::string_view, 5> state_names = {"none", "intact", "damaged", "broken", "contact"};

@@ -8,7 +8,7 @@
 namespace cdem {
 
 // Normal: 1/2 Fn (D_ref - D) on the current (secant) branch; shear: |Fs|^2 / (2 Ks); MTL: |Mr|^2 / Kr,
-// the stored energy Kr |theta_r|^2 of equal spheres, whose rolling angle is half the relative
+// the stored energy Kr |theta_e|^2 (in the contact plane) of equal spheres, whose rolling angle is half the relative
 // rotation (docs/model.md 1.7). The MTL of unequal spheres has no potential: this is then an estimate.
 // branch: from a's centre to b's.
 inline double interaction_elastic_energy(const Vec3& branch, const InteractionConstants& c, const LawSettings& s,
@@ -30,8 +30,7 @@ inline double interaction_elastic_energy(const Vec3& branch, const InteractionCo
   double energy = -0.5 * normal_force * delta;
   if (c.shear_stiffness > 0) energy += 0.5 * norm2(h.shear_force) / c.shear_stiffness;
   if (s.mtl_enabled && c.rolling_stiffness > 0) {
-    const Vec3 elastic = tangential(h.rolling_angle, branch / distance) - h.plastic_rolling_angle;
-    energy += c.rolling_stiffness * norm2(elastic);
+    energy += c.rolling_stiffness * norm2(tangential(h.elastic_rolling_angle, branch / distance));
   }
   return energy;
 }

@@ -57,8 +57,9 @@ struct LawSettings {
 // What an interaction remembers between steps. Vectors are in the global frame.
 struct InteractionHistory {
   Vec3 shear_force;            // Fs, the tangential force on b, N
-  Vec3 rolling_angle;          // theta_r, total rolling vector, rad
-  Vec3 plastic_rolling_angle;  // theta_p, irreversible rolling vector, rad (kept normal to n)
+  // theta_e = theta_r - theta_p, rad: the total rolling vector (Eq. 7) less its irreversible part (Eq. 9),
+  // the one rolling state the moment needs (docs/model.md 1.7).
+  Vec3 elastic_rolling_angle;
   double max_opening = 0;      // kappa, the largest D - D_init reached, m
   InteractionState state = InteractionState::none;
   FailureMode failure = FailureMode::none;

@@ -31,26 +31,27 @@ inline Vec3Of<T> rolling_increment(const Vec3Of<T>& normal_old, const Vec3Of<T>&
 template <class T>
 struct RollingResultOf {
   Vec3Of<T> moment;                 // Mr, applied +Mr to b and -Mr to a, N.m
-  Vec3Of<T> plastic_rolling_angle;  // theta_p after the return mapping
+  Vec3Of<T> elastic_rolling_angle;  // theta_e = theta_r - theta_p after the return mapping
 };
 using RollingResult = RollingResultOf<double>;
 
-// Eqs. 8-9 as a vector return mapping (CHOICE of docs/model.md: no jump when rolling reverses through 0).
-// rolling_angle_in_plane: theta_r_L; plastic_rolling_angle: theta_p (normal to n).
+// Eqs. 8-9 as a vector return mapping (CHOICE of docs/model.md: no jump when rolling reverses through 0),
+// written on the elastic rolling angle theta_e = theta_r - theta_p, the one vector an interaction keeps:
+// M_trial = Kr (theta_e)_L; on yield Mr = Mplas M_trial/|M_trial|, and theta_e gives up (M_trial - Mr)/Kr,
+// what theta_p gains in the form with two vectors. The normal part of theta_e, which no moment sees, stays.
 template <class T>
-inline RollingResultOf<T> rolling_moment(const Vec3Of<T>& rolling_angle_in_plane,
-                                         const Vec3Of<T>& plastic_rolling_angle, const T& rolling_stiffness,
-                                         const T& plastic_moment) {
+inline RollingResultOf<T> rolling_moment(const Vec3Of<T>& elastic_rolling_angle, const Vec3Of<T>& normal,
+                                         const T& rolling_stiffness, const T& plastic_moment) {
   using std::sqrt;
-  const Vec3Of<T> trial = rolling_stiffness * (rolling_angle_in_plane - plastic_rolling_angle);
+  const Vec3Of<T> trial = rolling_stiffness * tangential(elastic_rolling_angle, normal);
   const T magnitude2 = norm2(trial);
   const auto yielding = !(magnitude2 <= plastic_moment * plastic_moment);
-  RollingResultOf<T> out{trial, plastic_rolling_angle};
+  RollingResultOf<T> out{trial, elastic_rolling_angle};
   if (any_of(yielding)) {  // a square root and two divisions that the elastic links are spared
     const Vec3Of<T> moment = trial * (plastic_moment / sqrt(magnitude2));
     out.moment = select(yielding, moment, trial);
-    out.plastic_rolling_angle = select(yielding, rolling_angle_in_plane - moment / rolling_stiffness,
-                                       plastic_rolling_angle);
+    out.elastic_rolling_angle =
+        select(yielding, elastic_rolling_angle + (moment - trial) / rolling_stiffness, elastic_rolling_angle);
   }
   return out;
 }

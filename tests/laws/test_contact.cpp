@@ -44,8 +44,7 @@ TEST(ContactLaw, CreationStepHasNoShearOrRollingIncrement) {
   EXPECT_LT(norm(p.shear_on_b()), 1e-12 * p.actions.normal_force) << "the pair was apart at the start of the step";
   EXPECT_EQ(norm(p.actions.rolling_moment), 0.0);
   EXPECT_EQ(norm(p.history.shear_force), 0.0);
-  EXPECT_EQ(norm(p.history.rolling_angle), 0.0);
-  EXPECT_EQ(norm(p.history.plastic_rolling_angle), 0.0);
+  EXPECT_EQ(norm(p.history.elastic_rolling_angle), 0.0);
   EXPECT_EQ(p.history.failure, FailureMode::none);
   // The next step accumulates: pure tangential slide by 1e-8 m gives |Fs| = Ks 1e-8.
   const Vec3 t = cross(p.normal(), {0, 0, 1});
@@ -59,7 +58,7 @@ TEST(ContactLaw, NoTensionAndDeletedWhenApart) {
   ASSERT_EQ(p.history.state, InteractionState::contact);
   for (int k = 0; k < 5; ++k) p.step({0, 1e-8, 0}, {0, 0, 1e-6}, {});  // some shear and rolling
   ASSERT_GT(norm(p.history.shear_force), 0.0);
-  ASSERT_GT(norm(p.history.rolling_angle), 0.0);
+  ASSERT_GT(norm(p.history.elastic_rolling_angle), 0.0);
   bool deleted = false;
   for (int k = 0; k < 30; ++k) {
     p.step({1e-7, 0, 0});  // separating, 0.1 um per step
@@ -74,7 +73,7 @@ TEST(ContactLaw, NoTensionAndDeletedWhenApart) {
       EXPECT_EQ(p.history.state, InteractionState::none) << "deleted as soon as D > Ra + Rb";
       EXPECT_EQ(norm(p.actions.force_b), 0.0);
       EXPECT_EQ(norm(p.actions.torque_a) + norm(p.actions.torque_b), 0.0);
-      EXPECT_EQ(norm(p.history.shear_force) + norm(p.history.rolling_angle), 0.0);
+      EXPECT_EQ(norm(p.history.shear_force) + norm(p.history.elastic_rolling_angle), 0.0);
     }
   }
   EXPECT_TRUE(deleted);

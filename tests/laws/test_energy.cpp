@@ -75,7 +75,7 @@ TEST(EnergyLaw, RollingElasticPathStoresKrThetaSquared) {
   worst = std::max(worst, run_balance(p, 200, {}, dtheta * kZ, -dtheta * kY, largest));
   ASSERT_LT(norm(p.moment_on_b()), p.constants.plastic_moment) << "must stay elastic";
   const double kr = p.constants.rolling_stiffness, ks = p.constants.shear_stiffness;
-  const double theta = norm(p.history.rolling_angle);
+  const double theta = norm(p.history.elastic_rolling_angle);  // elastic: theta_e = theta_r
   EXPECT_NEAR(theta, 0.5 * std::sqrt(2.0) * 200 * dtheta, 1e-9 * theta);  // half the relative rotation
   const double shear = norm(p.history.shear_force);
   EXPECT_NEAR(p.elastic_energy(), kr * theta * theta + 0.5 * shear * shear / ks, 1e-9 * p.elastic_energy());

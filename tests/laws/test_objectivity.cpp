@@ -1,5 +1,6 @@
 // Objectivity of the whole law (docs/model.md 1.5 and 1.7): a pair loaded in compression, shear and
-// rolling (past the rolling yield, then partly unloaded, so that theta_p != 0) is moved rigidly.
+// rolling (past the rolling yield, then partly unloaded, so that theta_p != 0 and the elastic
+// rolling angle theta_e = theta_r - theta_p is shorter than theta_r) is moved rigidly.
 // Unequal radii (6 and 4 mm), because the sign of the (ra - rb)(n - n') term of Eq. 5 only shows
 // there. A rigid motion must change neither Fn, |Fs| nor |M|, and the vectors must turn with
 // the pair. Swapping a and b must give equal and opposite actions.
@@ -16,39 +17,44 @@ namespace {
 constexpr double kRa = 6e-3, kRb = 4e-3;
 
 // Normal closure, then shear (b slides along y), then rolling (a spins about y, then back a little).
-void load(PairDriver& p) {
+// Returns the largest |Mr| on the way.
+double load(PairDriver& p) {
   const double de = p.peak_opening();
   for (int k = 0; k < 50; ++k) p.step({-0.5 * de / 50, 0, 0});
   const double slide = 0.3 * p.constants.interaction_area * p.settings.cohesion / p.constants.shear_stiffness;
   for (int k = 0; k < 100; ++k) p.step({0, slide / 100, 0});
-  for (int k = 0; k < 100; ++k) p.step({}, {0, 8e-6, 0}, {});
+  double largest = 0;
+  for (int k = 0; k < 100; ++k) largest = std::max(largest, norm(p.step({}, {0, 8e-6, 0}, {}).rolling_moment));
   for (int k = 0; k < 30; ++k) p.step({}, {0, -4e-6, 0}, {});
+  return largest;
 }
 
-PairDriver loaded_pair(double ra = kRa, double rb = kRb) {
+PairDriver loaded_pair(double ra = kRa, double rb = kRb, double* largest_moment = nullptr) {
   PairDriver p = cohesive_pair(ra, rb);
-  load(p);
+  const double largest = load(p);
+  if (largest_moment) *largest_moment = largest;
   return p;
 }
 
 struct Snapshot {
   double fn, fs, m;
-  Vec3 shear, moment, torque_a, torque_b, plastic;
+  Vec3 shear, moment, torque_a, torque_b, elastic;
 };
 
 Snapshot snapshot(const PairDriver& p) {
   return {p.actions.normal_force, norm(p.shear_on_b()), norm(p.moment_on_b()), p.shear_on_b(),
-          p.moment_on_b(),        p.torque_on_a(),      p.torque_on_b(),       p.history.plastic_rolling_angle};
+          p.moment_on_b(),        p.torque_on_a(),      p.torque_on_b(),       p.history.elastic_rolling_angle};
 }
 
 TEST(ObjectivityLaw, LoadedPairIsLoadedInEveryMode) {
-  const PairDriver p = loaded_pair();
+  double largest_moment = 0;
+  const PairDriver p = loaded_pair(kRa, kRb, &largest_moment);
   const Snapshot s = snapshot(p);
   EXPECT_NEAR(s.fn, 0.5 * p.peak_tension(), 0.01 * p.peak_tension());            // compression
   EXPECT_GT(s.fs, 0.25 * p.constants.interaction_area * p.settings.cohesion);     // shear
   EXPECT_GT(s.m, 0.5 * p.constants.plastic_moment);                               // rolling, unloaded
   EXPECT_LT(s.m, 0.95 * p.constants.plastic_moment);                              //   from the plateau
-  EXPECT_GT(norm(s.plastic), 0.1 * p.yield_rolling_angle());                      // theta_p != 0
+  EXPECT_NEAR(largest_moment, p.constants.plastic_moment, 1e-9 * p.constants.plastic_moment);  // theta_p != 0
   EXPECT_EQ(p.history.state, InteractionState::intact);
 }
 
@@ -65,7 +71,7 @@ TEST(ObjectivityLaw, RigidTranslationChangesNothing) {
   EXPECT_LT(relative_gap(now.moment, before.moment, before.m), 1e-10);
   EXPECT_LT(relative_gap(now.torque_a, before.torque_a, norm(before.torque_a)), 1e-10);
   EXPECT_LT(relative_gap(now.torque_b, before.torque_b, norm(before.torque_b)), 1e-10);
-  EXPECT_LT(relative_gap(now.plastic, before.plastic, norm(before.plastic)), 1e-10);
+  EXPECT_LT(relative_gap(now.elastic, before.elastic, norm(before.elastic)), 1e-10);
 }
 
 // Discrete error bounds under a rigid rotation by `total` rad about the unit axis k, in steps of
@@ -91,14 +97,13 @@ RotationCheck rigid_rotation_check(double ra, double rb, const Vec3& axis, const
   const double branch_a = ra + 0.5 * (d - ra - rb), branch_b = rb + 0.5 * (d - ra - rb);
   const Vec3 n = p.normal();
   const double k_dot_n = std::abs(dot(axis, n)), k_perp = norm(cross(axis, n));
-  const double theta_r = norm(tangential(p.history.rolling_angle, n));
-  const double theta_p = norm(p.history.plastic_rolling_angle);
+  const double theta_e = norm(p.history.elastic_rolling_angle);
   RotationCheck c;
   c.fs = before.fs;
   c.m = before.m;
   c.shear_bound = total * dth * before.fs +
                   1.25 * 0.5 * p.constants.shear_stiffness * d * total * dth * k_dot_n * k_perp + 1e-9 * before.fs;
-  const double rolling_bound = total * dth * (theta_r + theta_p) +
+  const double rolling_bound = total * dth * theta_e +
                                1.25 * 0.25 * std::abs(branch_a - branch_b) / rbar * k_perp * total * dth;
   c.moment_bound = p.constants.rolling_stiffness * rolling_bound + 1e-9 * before.m;
   c.torque_bound = std::max(branch_a, branch_b) * c.shear_bound + c.moment_bound;

@@ -1,6 +1,7 @@
 // Moment Transfer Law (docs/model.md 1.7, Eqs. 5-12) on a C50 link of equal spheres, n = +x. Spinning
 // a about z by dtheta rolls the contact point by dtheta_r = dtheta/2 about z (Eq. 6 for equal
 // radii), so the moment-angle curve can be driven exactly.
+// Below the yield the elastic rolling angle theta_e that the law keeps is theta_r itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,21 +23,21 @@ Vec3 torque_b_without_force(const PairDriver& p) {
 TEST(RollingMtl, SpinningOneSphereGivesHalfTheRelativeRotation) {
   PairDriver p = cohesive_pair(kRadius, kRadius);
   p.step({}, 1e-4 * kZ, {});  // A spins by 1e-4 rad about z, B is fixed
-  EXPECT_NEAR(norm(p.history.rolling_angle), 5e-5, 1e-9 * 5e-5);
-  EXPECT_NEAR(relative_gap(p.history.rolling_angle, 5e-5 * kZ, 5e-5), 0.0, 1e-9);
+  EXPECT_NEAR(norm(p.history.elastic_rolling_angle), 5e-5, 1e-9 * 5e-5);
+  EXPECT_NEAR(relative_gap(p.history.elastic_rolling_angle, 5e-5 * kZ, 5e-5), 0.0, 1e-9);
   // The same total in 100 steps.
   PairDriver q = cohesive_pair(kRadius, kRadius);
   for (int k = 0; k < 100; ++k) q.step({}, 1e-6 * kZ, {});
-  EXPECT_NEAR(relative_gap(q.history.rolling_angle, 5e-5 * kZ, 5e-5), 0.0, 1e-9);
+  EXPECT_NEAR(relative_gap(q.history.elastic_rolling_angle, 5e-5 * kZ, 5e-5), 0.0, 1e-9);
   // Opposite spins are pure rolling: theta_r is half of the 2e-4 relative rotation, and no shear.
   PairDriver r = cohesive_pair(kRadius, kRadius);
   r.step({}, 1e-4 * kZ, -1e-4 * kZ);
-  EXPECT_NEAR(relative_gap(r.history.rolling_angle, 1e-4 * kZ, 1e-4), 0.0, 1e-9);
+  EXPECT_NEAR(relative_gap(r.history.elastic_rolling_angle, 1e-4 * kZ, 1e-4), 0.0, 1e-9);
   EXPECT_NEAR(norm(r.shear_on_b()), 0.0, 1e-9 * r.constants.shear_stiffness * kRadius * 1e-4);
   // Equal spins are pure sliding for equal radii: shear, no rolling.
   PairDriver s = cohesive_pair(kRadius, kRadius);
   s.step({}, 1e-4 * kZ, 1e-4 * kZ);
-  EXPECT_NEAR(norm(s.history.rolling_angle), 0.0, 1e-15);
+  EXPECT_NEAR(norm(s.history.elastic_rolling_angle), 0.0, 1e-15);
   EXPECT_GT(norm(s.shear_on_b()), 0.0);
   // Spin about the normal is torsion, which the MTL ignores.
   PairDriver t = cohesive_pair(kRadius, kRadius);
@@ -101,8 +102,9 @@ TEST(RollingMtl, ElasticPlasticCycleWithReversalThroughZero) {
       }
       prev_m = m;
     }
-    if (leg_index == 0) {  // irreversible angle after the plateau: theta_r - Mplas/Kr
-      EXPECT_NEAR(relative_gap(p.history.plastic_rolling_angle, 2 * yield * kZ, yield), 0.0, 1e-7);
+    if (leg_index == 0) {  // after the plateau theta_p = theta_r - Mplas/Kr = 2 yield: theta_e is back at 1 yield
+      EXPECT_NEAR(plastic, 2 * yield, 1e-9 * yield);
+      EXPECT_NEAR(relative_gap(p.history.elastic_rolling_angle, (theta - plastic) * kZ, yield), 0.0, 1e-7);
     }
     ++leg_index;
   }
@@ -116,11 +118,12 @@ TEST(RollingMtl, ReversalThroughZeroInAnotherDirectionHasNoJump) {
   PairDriver p = cohesive_pair(kRadius, kRadius);
   const double kr = p.constants.rolling_stiffness, mplas = p.constants.plastic_moment;
   const double dtr = p.yield_rolling_angle() / 50;
-  Vec3 prev = {};
+  Vec3 prev = {}, total = {};  // total: theta_r, which the law does not keep
   double largest_jump = 0;
   auto roll = [&](const Vec3& axis, int steps) {
     for (int k = 0; k < steps; ++k) {
       p.step({}, 2 * dtr * axis, {});
+      total += dtr * axis;
       largest_jump = std::max(largest_jump, norm(p.moment_on_b() - prev) / (kr * dtr));
       EXPECT_LE(norm(p.moment_on_b()), mplas * (1 + 1e-12));
       prev = p.moment_on_b();
@@ -128,10 +131,11 @@ TEST(RollingMtl, ReversalThroughZeroInAnotherDirectionHasNoJump) {
   };
   roll(kZ, 150);
   roll(-kZ, 150);
-  EXPECT_NEAR(norm(p.history.rolling_angle), 0.0, 1e-9 * dtr) << "theta_r went back through zero";
-  // From 3 yield down to 0: elastic to -Mplas at 1 yield, then plastic again (theta_p = +1 yield).
+  ASSERT_NEAR(norm(total), 0.0, 1e-9 * dtr) << "theta_r went back through zero";
+  // From 3 yield down to 0: elastic to -Mplas at 1 yield, then plastic again (theta_p = +1 yield),
+  // so theta_e = theta_r - theta_p = -1 yield.
   EXPECT_NEAR(relative_gap(p.moment_on_b(), -mplas * kZ, mplas), 0.0, 1e-7) << "M = -Kr theta_p";
-  EXPECT_NEAR(relative_gap(p.history.plastic_rolling_angle, 50 * dtr * kZ, 50 * dtr), 0.0, 1e-7);
+  EXPECT_NEAR(relative_gap(p.history.elastic_rolling_angle, -50 * dtr * kZ, 50 * dtr), 0.0, 1e-7);
   roll(kY, 200);
   EXPECT_LE(largest_jump, 1 + 1e-9);
   EXPECT_NEAR(norm(p.moment_on_b()), mplas, 1e-9 * mplas);
@@ -171,11 +175,11 @@ TEST(RollingMtl, UnequalRadiiSlidingAlsoRolls) {
     unequal.orbit_b(1e-6);
     equal.orbit_b(1e-6);
   }
-  EXPECT_EQ(norm(equal.history.rolling_angle), 0.0);
+  EXPECT_EQ(norm(equal.history.elastic_rolling_angle), 0.0);
   // dUr = 1/2 (ra - rb)(n - n'), |n - n'| = dphi, theta_r = |dUr| / rbar per step, rbar = D/2.
   const double ra = kRadius + 0.5 * kGap, rb = 0.5 * kRadius + 0.5 * kGap;
   const double expected = 10 * 0.5 * (ra - rb) * 1e-6 / (0.5 * (ra + rb));
-  EXPECT_NEAR(norm(unequal.history.rolling_angle), expected, 1e-6 * expected);
+  EXPECT_NEAR(norm(unequal.history.elastic_rolling_angle), expected, 1e-6 * expected);
 }
 
 }  // namespace

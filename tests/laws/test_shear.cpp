@@ -153,7 +153,7 @@ TEST(ShearLaw, ShearBreakResetsTheMtl) {
   ASSERT_GT(slide_to_failure_after_rolling(p), 0);
   EXPECT_EQ(p.history.failure, FailureMode::shear);
   EXPECT_EQ(norm(p.actions.rolling_moment), 0.0);
-  EXPECT_EQ(norm(p.history.rolling_angle) + norm(p.history.plastic_rolling_angle), 0.0);
+  EXPECT_EQ(norm(p.history.elastic_rolling_angle), 0.0);
   p.step({}, {0, 0, 1e-6}, {});  // new rolling counts from zero: Kr * 5e-7
   EXPECT_NEAR(norm(p.moment_on_b()), kr * 5e-7, 1e-6 * kr * 5e-7);
 }

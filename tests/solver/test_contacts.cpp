@@ -34,7 +34,7 @@ TEST(SolverContacts, HistorySurvivesVerletRebuilds) {
   EXPECT_GT(norm(wide.shear_force), 0.0);
   EXPECT_EQ(tight.state, wide.state);
   EXPECT_TRUE(tight.shear_force == wide.shear_force);
-  EXPECT_TRUE(tight.rolling_angle == wide.rolling_angle);
+  EXPECT_TRUE(tight.elastic_rolling_angle == wide.elastic_rolling_angle);
 }
 
 TEST(SolverContacts, LinkedPairsAreNeverContacts) {

@@ -64,9 +64,9 @@ Links random_links(std::size_t n, std::uint64_t seed) {
     const double strength = con.interaction_area * s.cohesion;
     h.shear_force = tangential(unit(), n_now) * ((c == Case::shear_failure ? u(1.05, 1.5) : u(0, 0.8)) * strength);
     const double yield = con.plastic_moment / con.rolling_stiffness;
-    h.rolling_angle = tangential(unit(), n_now) * u(0, 2) * yield;
-    h.plastic_rolling_angle = tangential(unit(), n_now) * u(0, 0.5) * yield;
-    if (c == Case::plastic_rolling) h.rolling_angle = h.plastic_rolling_angle + tangential(unit(), n_now) * 1.5 * yield;
+    // theta_e up to 1.5 yield in the plane, and the small normal part that the frame's turns leave it.
+    h.elastic_rolling_angle = tangential(unit(), n_now) * u(0, 1.5) * yield + n_now * u(-0.1, 0.1) * yield;
+    if (c == Case::plastic_rolling) h.elastic_rolling_angle = tangential(unit(), n_now) * 1.5 * yield;
     if (c == Case::broken) h.state = InteractionState::broken;
     if (c == Case::contact) h.state = InteractionState::contact;
     if (h.state == InteractionState::broken || h.state == InteractionState::contact) delta = -u(0, 2) * de;
@@ -119,14 +119,13 @@ TEST(LawBlocks, EightAtOnceAgreesWithTheScalarLaw) {
       EXPECT_EQ(x.state, y.state) << at;
       EXPECT_EQ(x.failure, y.failure) << at;
       EXPECT_TRUE(same(x.shear_force, y.shear_force, "shear force" + at));
-      EXPECT_TRUE(same(x.rolling_angle, y.rolling_angle, "rolling angle" + at));
-      EXPECT_TRUE(same(x.plastic_rolling_angle, y.plastic_rolling_angle, "plastic rolling angle" + at));
+      EXPECT_TRUE(same(x.elastic_rolling_angle, y.elastic_rolling_angle, "elastic rolling angle" + at));
       EXPECT_TRUE(same(x.max_opening, y.max_opening, "max opening" + at));
       EXPECT_TRUE(same(lane_out.force(i), scalar_out.force(i), "force" + at));
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_a, i), ActionBlock::at(scalar_out.torque_a, i), "torque on a" + at));
       EXPECT_TRUE(same(ActionBlock::at(lane_out.torque_b, i), ActionBlock::at(scalar_out.torque_b, i), "torque on b" + at));
       const InteractionConstants con = start.list.constants<CohesiveMtlModel>(k, start.particles.radius, law_settings(Material{}));  // |Mr| = Mplas after a yield
-      const double moment = con.rolling_stiffness * norm(tangential(y.rolling_angle, normal_of(start, k)) - y.plastic_rolling_angle);
+      const double moment = con.rolling_stiffness * norm(tangential(y.elastic_rolling_angle, normal_of(start, k)));
       yielding += cohesive && y.state != InteractionState::broken && moment > (1 - 1e-9) * con.plastic_moment;
       damaged_after += y.state == InteractionState::damaged;
     }

@@ -50,7 +50,7 @@ TEST(SolverThreads, OneAndTwoThreadsGiveBitwiseEqualStates) {
   bool same_history = one.links.size() == two.links.size();
   for (std::size_t k = 0; same_history && k < one.links.size(); ++k) {
     const InteractionHistory x = one.links.history<CohesiveMtlModel>(k), y = two.links.history<CohesiveMtlModel>(k);
-    same_history = x.state == y.state && x.shear_force == y.shear_force && x.rolling_angle == y.rolling_angle;
+    same_history = x.state == y.state && x.shear_force == y.shear_force && x.elastic_rolling_angle == y.elastic_rolling_angle;
   }
   EXPECT_TRUE(same_history);
 }
