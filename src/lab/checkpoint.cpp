@@ -18,7 +18,7 @@ namespace cdem {
 namespace {
 
 constexpr std::string_view kMagic = "CDEMCKPT";
-constexpr std::uint32_t kVersion = 8;  // bump on any change of what the field lists below write
+constexpr std::uint32_t kVersion = 9;  // bump on any change of what the field lists below write
 constexpr const char* kAdvice = "rerun without --resume or delete it";
 constexpr const char* kWhat = "checkpoint";
 
@@ -46,9 +46,10 @@ void fields(Ar& ar, T& v) {
 
 template <class Ar, Is<Particles> T>
 void fields(Ar& ar, T& p) {
-  auto& [position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, mass, inertia,
-         group] = p;
-  ar(position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, mass, inertia, group);
+  auto& [position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, group, density,
+         rotational_inertia_scale] = p;
+  ar(position, initial_position, velocity, angular_velocity, rotation, force, torque, radius, group, density,
+     rotational_inertia_scale);
 }
 
 template <class Ar, Is<InteractionLayout> T>

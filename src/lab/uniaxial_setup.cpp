@@ -75,7 +75,7 @@ Simulation uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirectio
   p.reserve(a.spheres.size());
   for (std::size_t i = 0; i < a.spheres.size(); ++i) p.add(a.spheres.centre[i], a.spheres.radius[i], rho, a.group[i]);
   // Quasi-static runs only: inertia scaling, the rotational counterpart of density scaling.
-  for (double& inertia : p.inertia) inertia *= c.solver.rotational_inertia_scale;
+  p.rotational_inertia_scale = c.solver.rotational_inertia_scale;
 
   const double speed = 0.5 * strain_rate * uniaxial_geometry(a, c.specimen.platen_thickness).net_length;
   const SolverOptions options = solver_options(c.solver, a);

@@ -27,7 +27,7 @@ StepMotion integrate_each(Particles& p, const std::vector<VelocityGroup>& groups
   for (long q = 0; q < n; ++q) {
     const std::size_t i = index(q);
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
-    const double inv_m = 1.0 / p.mass[i], inv_i = 1.0 / p.inertia[i];
+    const double inv_m = 1.0 / p.mass(i), inv_i = 1.0 / p.inertia(i);
     Vec3& v = p.velocity[i];
     Vec3& w = p.angular_velocity[i];
     for (int k = 0; k < 3; ++k) {

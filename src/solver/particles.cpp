@@ -1,17 +1,21 @@
 #include "solver/particles.hpp"
 
-#include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace cdem {
 
 void Particles::reserve(std::size_t n) {
   for (auto* v : {&position, &initial_position, &velocity, &angular_velocity, &rotation, &force, &torque}) v->reserve(n);
-  for (auto* v : {&radius, &mass, &inertia}) v->reserve(n);
+  radius.reserve(n);
   group.reserve(n);
 }
 
 void Particles::add(const Vec3& centre, double r, double rho, std::uint8_t group_id) {
-  const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  if (position.empty()) density = rho;
+  if (rho != density)
+    throw std::invalid_argument("Particles::add: a sphere of density " + std::to_string(rho) +
+                                " kg/m^3 among spheres of " + std::to_string(density) + ": one material only");
   position.push_back(centre);
   initial_position.push_back(centre);
   velocity.push_back({});
@@ -20,8 +24,6 @@ void Particles::add(const Vec3& centre, double r, double rho, std::uint8_t group
   force.push_back({});
   torque.push_back({});
   radius.push_back(r);
-  mass.push_back(m);
-  inertia.push_back(0.4 * m * r * r);
   group.push_back(group_id);
 }
 

@@ -3,6 +3,7 @@
 // hold one Particles per rank.
 #pragma once
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -18,12 +19,22 @@ struct Particles {
   std::vector<Vec3> force;             // sum of interaction forces at t, N
   std::vector<Vec3> torque;            // sum of interaction torques at t, N.m
   std::vector<double> radius;          // R, m
-  std::vector<double> mass;            // m = rho (4/3) pi R^3, kg
-  std::vector<double> inertia;         // I = (2/5) m R^2, kg.m^2
   std::vector<std::uint8_t> group;     // 0: free; k > 0: velocity group k (platens)
+  // One material: the mass and inertia of a sphere follow from its radius, and are not kept
+  // (16 bytes a DE, docs/performance.md).
+  double density = 0;                   // rho, kg/m^3
+  double rotational_inertia_scale = 1;  // the factor on I of quasi-static runs (SolverConfig)
 
   std::size_t size() const { return position.size(); }
-  // Appends a sphere at rest of density rho (kg/m^3).
+  double mass(std::size_t i) const {  // m = rho (4/3) pi R^3, kg
+    const double r = radius[i];
+    return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  double inertia(std::size_t i) const {  // I = (2/5) m R^2 times the scale, kg.m^2
+    const double r = radius[i];
+    return 0.4 * mass(i) * r * r * rotational_inertia_scale;
+  }
+  // Appends a sphere at rest of density rho (kg/m^3), that of the spheres already there.
   void add(const Vec3& centre, double r, double rho, std::uint8_t group_id = 0);
   void reserve(std::size_t n);  // room for n spheres: no array grows past its size while they are added
 };

@@ -72,9 +72,11 @@ std::string snapshot_misfit(const SimulationSnapshot& s, std::size_t n, bool det
   const Particles& p = s.particles;
   if (p.size() != n) return fmt::format("it holds {} particles, this simulation {}", p.size(), n);
   for (std::size_t len : {p.initial_position.size(), p.velocity.size(), p.angular_velocity.size(), p.rotation.size(),
-                          p.force.size(), p.torque.size(), p.radius.size(), p.mass.size(), p.inertia.size(),
-                          p.group.size()})
+                          p.force.size(), p.torque.size(), p.radius.size(), p.group.size()})
     if (len != n) return "its particle arrays differ in length";
+  if (!(p.density > 0) || !(p.rotational_inertia_scale > 0) || !std::isfinite(p.density * p.rotational_inertia_scale))
+    return fmt::format("its density ({} kg/m^3) or rotational inertia scale ({}) is not a positive number", p.density,
+                       p.rotational_inertia_scale);
   for (std::uint8_t g : p.group)
     if (g > s.groups.size()) return fmt::format("particle group {} has no velocity group", g);
   for (const InteractionList* list : {&s.links, &s.candidates}) {
@@ -449,15 +451,16 @@ void Simulation::measure_energy() {
   const double half = 0.5 * dt_previous_;  // v(t) = v(t - dt/2) + dt/2 F(t)/m, the step that led to t
   for (std::size_t q = 0; q < domain_.owned_count(p.size()); ++q) {
     const std::size_t i = domain_.owned_particle(q);
-    Vec3 v = p.velocity[i] + (half / p.mass[i]) * p.force[i];
-    Vec3 w = p.angular_velocity[i] + (half / p.inertia[i]) * p.torque[i];
+    const double m = p.mass(i), inertia = p.inertia(i);
+    Vec3 v = p.velocity[i] + (half / m) * p.force[i];
+    Vec3 w = p.angular_velocity[i] + (half / inertia) * p.torque[i];
     if (p.group[i] > 0) {  // prescribed components move at their imposed velocity
       const VelocityGroup& g = groups_[p.group[i] - 1];
       for (int k = 0; k < 3; ++k)
         if (g.prescribe[k]) v[k] = ramp_ * g.velocity[k];
       if (g.fix_rotation) w = {};
     }
-    kinetic.add(0.5 * p.mass[i] * norm2(v) + 0.5 * p.inertia[i] * norm2(w));
+    kinetic.add(0.5 * m * norm2(v) + 0.5 * inertia * norm2(w));
   }
   domain_.sum(&kinetic, 1);
   energy_.kinetic = kinetic.value();

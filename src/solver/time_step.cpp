@@ -52,11 +52,11 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
   double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
   for (bool rotational : {false, true}) {
     stiffness_sums(k, rotational, p, lists, n_lists, model);
-    const std::vector<double>& inertia = rotational ? p.inertia : p.mass;
     for (std::size_t q = 0; q < m; ++q) {
       const std::size_t i = subset ? (*subset)[q] : q;
+      const double inertia = rotational ? p.inertia(i) : p.mass(i);
       for (int ax = 0; ax < 3; ++ax)
-        if (k[i][ax] > 0) ratio = std::min(ratio, inertia[i] / k[i][ax]);
+        if (k[i][ax] > 0) ratio = std::min(ratio, inertia / k[i][ax]);
     }
   }
   return std::sqrt(2.0) * std::sqrt(ratio);

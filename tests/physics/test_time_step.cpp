@@ -122,8 +122,8 @@ Modes linear_modes(const Simulation& sim, bool mtl) {
   Eigen::VectorXd inv_sqrt_m(n);
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      inv_sqrt_m(static_cast<Eigen::Index>(6 * i + c)) = 1 / std::sqrt(p.mass[i]);
-      inv_sqrt_m(static_cast<Eigen::Index>(6 * i + 3 + c)) = 1 / std::sqrt(p.inertia[i]);
+      inv_sqrt_m(static_cast<Eigen::Index>(6 * i + c)) = 1 / std::sqrt(p.mass(i));
+      inv_sqrt_m(static_cast<Eigen::Index>(6 * i + 3 + c)) = 1 / std::sqrt(p.inertia(i));
     }
   const Eigen::MatrixXd scaled = inv_sqrt_m.asDiagonal() * k * inv_sqrt_m.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
@@ -150,7 +150,7 @@ struct Measure {
 Measure measure(const Simulation& sim) {
   const Particles& p = sim.particles();  // after the step that measured: the forces at the energy's time
   double s = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) s += norm2(p.force[i]) / p.mass[i] + norm2(p.torque[i]) / p.inertia[i];
+  for (std::size_t i = 0; i < p.size(); ++i) s += norm2(p.force[i]) / p.mass(i) + norm2(p.torque[i]) / p.inertia(i);
   const double h = sim.time_step();
   return {sim.energy().total(), sim.energy().total() - h * h / 8 * s};
 }
@@ -162,9 +162,9 @@ Eigen::VectorXd scaled_velocity(const Particles& p, const Particles& before, dou
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int c = 0; c < 3; ++c) {  // v(t) = v(t - dt/2) + dt/2 F(t)/m
       v(static_cast<Eigen::Index>(6 * i + c)) =
-          std::sqrt(p.mass[i]) * (before.velocity[i][c] + 0.5 * dt * p.force[i][c] / p.mass[i]);
+          std::sqrt(p.mass(i)) * (before.velocity[i][c] + 0.5 * dt * p.force[i][c] / p.mass(i));
       v(static_cast<Eigen::Index>(6 * i + 3 + c)) =
-          std::sqrt(p.inertia[i]) * (before.angular_velocity[i][c] + 0.5 * dt * p.torque[i][c] / p.inertia[i]);
+          std::sqrt(p.inertia(i)) * (before.angular_velocity[i][c] + 0.5 * dt * p.torque[i][c] / p.inertia(i));
     }
   return v;
 }
@@ -173,8 +173,8 @@ Eigen::VectorXd scaled_force(const Particles& p) {
   Eigen::VectorXd f(static_cast<Eigen::Index>(6 * p.size()));
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      f(static_cast<Eigen::Index>(6 * i + c)) = p.force[i][c] / std::sqrt(p.mass[i]);
-      f(static_cast<Eigen::Index>(6 * i + 3 + c)) = p.torque[i][c] / std::sqrt(p.inertia[i]);
+      f(static_cast<Eigen::Index>(6 * i + c)) = p.force[i][c] / std::sqrt(p.mass(i));
+      f(static_cast<Eigen::Index>(6 * i + 3 + c)) = p.torque[i][c] / std::sqrt(p.inertia(i));
     }
   return f;
 }
@@ -183,8 +183,8 @@ Eigen::VectorXd scaled_displacement(const Particles& p, const Particles& start) 
   Eigen::VectorXd q(static_cast<Eigen::Index>(6 * p.size()));
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      q(static_cast<Eigen::Index>(6 * i + c)) = std::sqrt(p.mass[i]) * (p.position[i][c] - start.position[i][c]);
-      q(static_cast<Eigen::Index>(6 * i + 3 + c)) = std::sqrt(p.inertia[i]) * (p.rotation[i][c] - start.rotation[i][c]);
+      q(static_cast<Eigen::Index>(6 * i + c)) = std::sqrt(p.mass(i)) * (p.position[i][c] - start.position[i][c]);
+      q(static_cast<Eigen::Index>(6 * i + 3 + c)) = std::sqrt(p.inertia(i)) * (p.rotation[i][c] - start.rotation[i][c]);
     }
   return q;
 }

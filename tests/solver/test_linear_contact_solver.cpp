@@ -38,7 +38,7 @@ Simulation colliding_pair() {
 TEST(LinearContactSolver, HeadOnCollisionIsElasticAndLastsHalfAPeriod) {
   Simulation sim = colliding_pair();
   ASSERT_EQ(sim.model().name(), "linear_contact");
-  const double m = sim.particles().mass[0];
+  const double m = sim.particles().mass(0);
   const double kn = LinearContactModel::contact_constants(r, r, sim.material()).normal_stiffness;
   const double half_period = std::numbers::pi * std::sqrt(0.5 * m / kn);
   // The automatic step (0.6 of the critical one) resolves a collision with under 3 steps: take 200.

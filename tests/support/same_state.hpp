@@ -45,8 +45,7 @@ inline std::string state_difference(const SimulationSnapshot& x, const Simulatio
   check("force", same_bits(p.force, q.force));
   check("torque", same_bits(p.torque, q.torque));
   check("radius", same_bits(p.radius, q.radius));
-  check("mass", same_bits(p.mass, q.mass));
-  check("inertia", same_bits(p.inertia, q.inertia));
+  check("density", p.density == q.density && p.rotational_inertia_scale == q.rotational_inertia_scale);
   check("group", same_bits(p.group, q.group));
   auto check_list = [&check](const std::string& n, const InteractionList& l, const InteractionList& m) {
     check(n + ".a", same_bits(l.a, m.a));
