@@ -22,12 +22,13 @@ StepMotion integrate_each(Particles& p, const std::vector<VelocityGroup>& groups
                           double local_damping, long n, Index index, long min_parallel_items, int team) {
   double max_travel = 0, max_rotation = 0;
   bool finite = true;
+  const MassRule rule = p.mass_rule();
 #pragma omp parallel for schedule(static) reduction(max : max_travel, max_rotation) reduction(&& : finite) \
     if (n > min_parallel_items) num_threads(team)
   for (long q = 0; q < n; ++q) {
     const std::size_t i = index(q);
     const VelocityGroup* g = p.group[i] > 0 ? &groups[p.group[i] - 1] : nullptr;
-    const double inv_m = 1.0 / p.mass(i), inv_i = 1.0 / p.inertia(i);
+    const double inv_m = 1.0 / rule.mass(p.radius[i]), inv_i = 1.0 / rule.inertia(p.radius[i]);
     Vec3& v = p.velocity[i];
     Vec3& w = p.angular_velocity[i];
     for (int k = 0; k < 3; ++k) {

@@ -449,9 +449,10 @@ void Simulation::measure_energy() {
   ExactSum kinetic;
   const Particles& p = particles_;
   const double half = 0.5 * dt_previous_;  // v(t) = v(t - dt/2) + dt/2 F(t)/m, the step that led to t
+  const MassRule rule = p.mass_rule();
   for (std::size_t q = 0; q < domain_.owned_count(p.size()); ++q) {
     const std::size_t i = domain_.owned_particle(q);
-    const double m = p.mass(i), inertia = p.inertia(i);
+    const double m = rule.mass(p.radius[i]), inertia = rule.inertia(p.radius[i]);
     Vec3 v = p.velocity[i] + (half / m) * p.force[i];
     Vec3 w = p.angular_velocity[i] + (half / inertia) * p.torque[i];
     if (p.group[i] > 0) {  // prescribed components move at their imposed velocity

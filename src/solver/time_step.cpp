@@ -50,11 +50,12 @@ double critical_time_step(const Particles& p, const InteractionList* const* list
   const std::size_t m = subset ? subset->size() : n;
   std::vector<Vec3> k(n);
   double ratio = std::numeric_limits<double>::infinity();  // min of m/K and I/K
+  const MassRule rule = p.mass_rule();
   for (bool rotational : {false, true}) {
     stiffness_sums(k, rotational, p, lists, n_lists, model);
     for (std::size_t q = 0; q < m; ++q) {
       const std::size_t i = subset ? (*subset)[q] : q;
-      const double inertia = rotational ? p.inertia(i) : p.mass(i);
+      const double inertia = rotational ? rule.inertia(p.radius[i]) : rule.mass(p.radius[i]);
       for (int ax = 0; ax < 3; ++ax)
         if (k[i][ax] > 0) ratio = std::min(ratio, inertia / k[i][ax]);
     }
