@@ -1,6 +1,6 @@
 # A 2.0 x 1.0 x 1.0 m block at the reference DE size (structured mesh of 5 cm cells): 821 781 DEs,
 # 4.79 M links, the structural-scale workload of docs/performance.md "A million DEs on one machine".
-#   build/cdem bench examples/block_1m.yaml --steps 1000 --threads 2     (about 2.5-3 minutes, 0.78-0.81 GB)
+#   build/cdem bench examples/block_1m.yaml --steps 1000 --threads 2     (about 2.5 minutes, 0.64-0.70 GB)
 specimen:
   shape: box
   size: [2.0, 1.0, 1.0]
