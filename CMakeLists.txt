@@ -200,9 +200,15 @@ if(CDEM_TESTS)
     target_include_directories(cdem_physics_tests PRIVATE tests)
     target_link_libraries(cdem_physics_tests PRIVATE cdem_core_all GTest::gtest_main)
     target_compile_definitions(cdem_physics_tests PRIVATE CDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    add_test(NAME physics COMMAND cdem_physics_tests)
-    # COST: started first, also from a clean tree with no timings yet (ctest would otherwise start it
-    # last, after the unit tests, and leave the other core idle for its minutes).
+    # Two processes, so that the calibration (most of the suite: 24-29 runs of the small prism, the
+    # count moving with round-off) and the uniaxial tests run side by side; the tests of each share
+    # their runs within their process.
+    add_test(NAME physics_calibration COMMAND cdem_physics_tests --gtest_filter=Calibration.*)
+    add_test(NAME physics COMMAND cdem_physics_tests --gtest_filter=-Calibration.*)
+    # COST: started first, also from a clean tree with no timings yet (ctest would otherwise start them
+    # last, after the unit tests, and leave the other core idle for their minutes).
+    set_tests_properties(physics_calibration PROPERTIES LABELS physics TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=2"
+                         COST 20000)
     set_tests_properties(physics PROPERTIES LABELS physics TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=2" COST 10000)
   endif()
 endif()
