@@ -30,6 +30,10 @@ std::string case_with_material(const std::string& case_file, const std::vector<s
   mat["tension_cutoff"] = exact(m.tension_cutoff);
   mat["cohesion"] = exact(m.cohesion);
   mat["softening"] = exact(m.softening);
+  if (m.softening_regularisation != SofteningRegularisation::none) {
+    mat["softening_regularisation"] = std::string(enum_name(m.softening_regularisation));
+    mat["softening_reference_length"] = exact(m.softening_reference_length);
+  }
   mat["friction_angle_cohesive"] = exact(m.friction_angle_cohesive);
   mat["friction_angle_contact"] = exact(m.friction_angle_contact);
   mat["mtl"]["enabled"] = m.mtl.enabled;

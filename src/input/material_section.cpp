@@ -40,6 +40,10 @@ Material read_material(yaml::Map m) {
   m.get("tension_cutoff", mat.tension_cutoff, Range::in("(]", 0, 1e10).in_units("Pa (4 MPa is 4e6)"));
   m.get("cohesion", mat.cohesion, Range::in("[]", 0, 1e11).in_units("Pa (40 MPa is 40e6)"));
   m.get("softening", mat.softening, Range::in("[]", 0, 1e4));  // zeta: the paper's 2 to 30
+  m.get("softening_regularisation", mat.softening_regularisation);
+  if (m.get("softening_reference_length", mat.softening_reference_length, Range::in("(]", 0, 10).in_units("m (1.2 cm is 0.012)")) &&
+      mat.softening_regularisation == SofteningRegularisation::none)
+    m.fail("softening_reference_length", "applies with softening_regularisation: fracture_energy only: remove the key, or set it");
   m.get("friction_angle_cohesive", mat.friction_angle_cohesive, Range::in("[)", 0, 90));
   m.get("friction_angle_contact", mat.friction_angle_contact, Range::in("[)", 0, 90));
   m.get("stiffness_ratio", mat.stiffness_ratio, Range::in("[]", 0, 1));

@@ -8,6 +8,7 @@
 #include "laws/pair_geometry.hpp"
 #include "laws/rolling.hpp"
 #include "laws/shear.hpp"
+#include "laws/softening.hpp"
 
 namespace cdem {
 
@@ -70,7 +71,8 @@ inline CohesiveTrialOf<T> cohesive_trial(const PairKinematicsOf<T>& k, const Pai
                                          const Vec3Of<T>& shear_force) {
   const T tensile_force = s.tension_cutoff * c.interaction_area;
   const CohesiveNormalResultOf<T> normal = cohesive_normal_force(g.distance - c.initial_distance, max_opening,
-                                                                 c.normal_stiffness, tensile_force, s.softening);
+                                                                 c.normal_stiffness, tensile_force,
+                                                                 link_softening(c.initial_distance, s));
   const Vec3Of<T> trial = trial_shear_force(k, g, c.shear_stiffness, shear_force);
   // f1 > 0 compared squared, to spare a square root; a negative strength fails whatever Fs.
   const T strength = normal.normal_force * s.tan_friction_cohesive + c.interaction_area * s.cohesion;

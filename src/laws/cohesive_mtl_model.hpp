@@ -91,7 +91,8 @@ struct CohesiveMtlModel {
     switch (h.state) {
       case InteractionState::intact:
       case InteractionState::damaged:
-        return cohesive_damage(h.max_opening, c.normal_stiffness, s.tension_cutoff * c.interaction_area, s.softening);
+        return cohesive_damage(h.max_opening, c.normal_stiffness, s.tension_cutoff * c.interaction_area,
+                               link_softening(c.initial_distance, s));
       case InteractionState::broken: return 1.0;
       default: return 0.0;
     }

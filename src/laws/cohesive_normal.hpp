@@ -26,7 +26,7 @@ inline T tensile_peak_opening(const T& tensile_force, const T& normal_stiffness)
 // computed where some link is past the peak (a division the intact links are spared).
 template <class T>
 inline CohesiveNormalResultOf<T> cohesive_normal_force(const T& delta, const T& kappa, const T& normal_stiffness,
-                                                       const T& tensile_force, double softening) {
+                                                       const T& tensile_force, const T& softening) {
   const T kn = normal_stiffness;
   const T delta_e = tensile_peak_opening(tensile_force, kn);
   const T delta_max = (1 + softening) * delta_e;

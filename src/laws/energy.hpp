@@ -4,6 +4,7 @@
 
 #include "laws/cohesive_normal.hpp"
 #include "laws/interaction.hpp"
+#include "laws/softening.hpp"
 
 namespace cdem {
 
@@ -20,7 +21,7 @@ inline double interaction_elastic_energy(const Vec3& branch, const InteractionCo
     case InteractionState::intact:
     case InteractionState::damaged:
       normal_force = cohesive_normal_force(delta, h.max_opening, c.normal_stiffness,
-                                           s.tension_cutoff * c.interaction_area, s.softening)
+                                           s.tension_cutoff * c.interaction_area, link_softening(c.initial_distance, s))
                          .normal_force;
       break;
     case InteractionState::broken:
@@ -48,14 +49,15 @@ inline double interaction_elastic_energy(const Vec3& branch, const InteractionCo
 inline double normal_dissipated_energy(const InteractionConstants& c, const LawSettings& s, const InteractionHistory& h) {
   if (h.state == InteractionState::none || h.state == InteractionState::contact) return 0.0;
   const double kn = c.normal_stiffness, f_max = s.tension_cutoff * c.interaction_area;
-  const double d_e = f_max / kn, d_max = (1 + s.softening) * d_e;
+  const double zeta = link_softening(c.initial_distance, s);
+  const double d_e = f_max / kn, d_max = (1 + zeta) * d_e;
   if (h.state == InteractionState::broken && h.failure == FailureMode::tensile) return 0.5 * f_max * d_max;
   const double kappa = std::clamp(h.max_opening, 0.0, d_max);
   const bool broken = h.state == InteractionState::broken;  // in shear: what it stored is lost with it
   if (!(kappa > d_e)) return broken ? 0.5 * kn * kappa * kappa : 0.0;
-  const double loading = 0.5 * f_max * d_e + kn / s.softening * (d_max * (kappa - d_e) - 0.5 * (kappa * kappa - d_e * d_e));
+  const double loading = 0.5 * f_max * d_e + kn / zeta * (d_max * (kappa - d_e) - 0.5 * (kappa * kappa - d_e * d_e));
   if (broken) return loading;
-  const double secant = kn / s.softening * (d_max - kappa) / kappa;
+  const double secant = kn / zeta * (d_max - kappa) / kappa;
   return loading - 0.5 * secant * kappa * kappa;
 }
 

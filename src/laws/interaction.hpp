@@ -47,6 +47,8 @@ struct LawSettings {
   double tension_cutoff = 0;        // T, Pa
   double cohesion = 0;              // C0, Pa
   double softening = 0;             // zeta
+  // Fracture-energy regularisation: (1 + zeta) l_ref, m, when on (0: off, every link softens with zeta).
+  double softening_length = 0;
   double tan_friction_cohesive = 0; // tan(Phi_i)
   double tan_friction_contact = 0;  // tan(Phi_c)
   bool mtl_enabled = true;

@@ -1,8 +1,12 @@
 // The local parameters of the concrete model (docs/model.md 1.3-1.7), in SI units, angles in degrees.
 // The defaults are the paper's C50 set with the MTL (Table 5, beta_r = eta = 5).
 #pragma once
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+
+#include "core/enum_names.hpp"
 
 namespace cdem {
 
@@ -31,6 +35,17 @@ struct MomentTransferLaw {
   RollingFrame frame = RollingFrame::carried;
 };
 
+// How a link's softening zeta follows its size (docs/model.md 1.4, "Softening regularised by fracture
+// energy", an extension of the paper).
+enum class SofteningRegularisation : std::uint8_t {
+  none,             // the paper: one zeta for every link, so the energy per crack area grows with D_init
+  fracture_energy,  // crack band: 1 + zeta_link = (1 + zeta) l_ref / D_init, the same energy per crack area
+};
+template <>
+struct EnumNames<SofteningRegularisation> {
+  static constexpr std::array<std::string_view, 2> names = {"none", "fracture_energy"};
+};
+
 struct Material {
   std::string model = "cohesive_mtl";  // the interaction model (laws/models.hpp)
   double young_modulus = 30e9;  // E, Pa (macroscopic target of Eq. 2)
@@ -43,6 +58,10 @@ struct Material {
   double tension_cutoff = 3.65e6;        // T, Pa
   double cohesion = 14e6;                // C0, Pa
   double softening = 13;                 // zeta, -
+  SofteningRegularisation softening_regularisation = SofteningRegularisation::none;
+  // l_ref, m: the link length at which a regularised link softens with zeta itself (the mean D_init of
+  // the reference prism at 4 tetrahedra per width, docs/model.md 1.4).
+  double softening_reference_length = 0.0122;
   double friction_angle_cohesive = 30;   // Phi_i, degrees
   double friction_angle_contact = 30;    // Phi_c, degrees
   MomentTransferLaw mtl;

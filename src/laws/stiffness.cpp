@@ -32,6 +32,8 @@ LawSettings law_settings(const Material& m) {
   s.tension_cutoff = m.tension_cutoff;
   s.cohesion = m.cohesion;
   s.softening = m.softening;
+  if (m.softening_regularisation == SofteningRegularisation::fracture_energy)
+    s.softening_length = (1 + m.softening) * m.softening_reference_length;
   s.tan_friction_cohesive = std::tan(m.friction_angle_cohesive * deg);
   s.tan_friction_contact = std::tan(m.friction_angle_contact * deg);
   s.mtl_enabled = m.mtl.enabled;
