@@ -14,6 +14,7 @@
 #include "app/input_context.hpp"
 #include "app/run_case.hpp"
 #include "calibration/calibrate.hpp"
+#include "calibration/ensemble.hpp"
 #include "calibration/evaluator.hpp"
 #include "calibration/report.hpp"
 #include "core/error.hpp"
@@ -38,9 +39,9 @@ void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const 
   write_file_atomically(dir + "/calibration.json", calibration_json(r).dump(2) + "\n");
   write_file_atomically(dir + "/report.md", calibration_markdown(r));
   const std::string header = fmt::format(
-      "Written by cdem calibrate {} -o {}{}.\n{}\nRun it: cdem run {}/calibrated.yaml -o OUT (it reproduces calibration.json's "
+      "Written by cdem calibrate {} -o {}{}, on the packings of the seeds {} (their mean fitted).\n{}\nRun it: cdem run {}/calibrated.yaml -o OUT (it reproduces calibration.json's "
       "achieved values).",
-      o.file, dir, o.common.overrides.empty() ? "" : " with --set overrides",
+      o.file, dir, o.common.overrides.empty() ? "" : " with --set overrides", fmt::join(r.seeds, ", "),
       r.outcome.converged ? fmt::format("The stages run ({}) met their targets within tolerance.", fmt::join(r.c.calibration.stages, ", "))
                           : "NOT CONVERGED: " + r.outcome.stopped,
       dir);
@@ -73,13 +74,32 @@ void run_calibration(const CalibrateOptions& o) {
   const CalibrationTargets targets = calibration_targets(c);
   ensure_directory(o.out_dir);
   if (!o.resume) std::filesystem::remove_all(o.out_dir + "/evaluations");  // a new calibration: no stale tests
-  SpecimenPacking packing = with_case_context(c, o.common.overrides, [&] { return pack_specimen(c); });
-  fmt::print(stderr, "calibrate: specimen of {} DEs; stages {}; G_F target {:.4g} J/m2{}\n", packing.packing.size(),
-             fmt::join(c.calibration.stages, ", "), targets.fracture_energy,
-             targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");
-  // The evaluator adds each test's kind and material to the identity of the case's tests.
-  Evaluator ev(c, std::move(packing), o.out_dir, test_identity(o.file, o.common.overrides, c), c.calibration.max_runs,
-               o.resume);
+  // One packing per seed; seeds that give the same packing (a packing file, the exact grid) add nothing.
+  const std::vector<std::uint64_t> wanted = ensemble_seeds(c.specimen.seed, c.calibration.seeds);
+  std::vector<SpecimenPacking> packings;
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t seed : wanted) {
+    Case cs = c;
+    cs.specimen.seed = seed;
+    SpecimenPacking p = with_case_context(c, o.common.overrides, [&] { return pack_specimen(cs); });
+    if (!packings.empty() && same_spheres(p.packing, packings.front().packing)) {
+      fmt::print(stderr, "calibrate: warning: seed {} packs the same spheres as seed {} (this specimen does not depend on "
+                         "its seed: a packing file, or the exact grid with specimen.mesh_jitter = 0): calibrating on one "
+                         "packing\n", seed, seeds.front());
+      break;
+    }
+    packings.push_back(std::move(p));
+    seeds.push_back(seed);
+  }
+  std::vector<std::size_t> sizes;
+  for (const SpecimenPacking& p : packings) sizes.push_back(p.packing.size());
+  fmt::print(stderr, "calibrate: {} of {} DEs (seed{} {}); stages {}; G_F target {:.4g} J/m2{}\n",
+             packings.size() == 1 ? "specimen" : fmt::format("{} specimens", packings.size()), fmt::join(sizes, ", "),
+             seeds.size() == 1 ? "" : "s", fmt::join(seeds, ", "), fmt::join(c.calibration.stages, ", "),
+             targets.fracture_energy, targets.fracture_energy_estimated ? " (fib Model Code 2010 estimate from fc)" : "");
+  // The evaluator adds each test's seed, kind and material to the identity of the case's tests.
+  Evaluator ev(c, std::move(packings), seeds, o.out_dir, test_identity(o.file, o.common.overrides, c),
+               c.calibration.max_runs, o.resume);
   CalibrationOutcome outcome;
   std::string failure;
   bool bad_input = false;
@@ -97,7 +117,7 @@ void run_calibration(const CalibrateOptions& o) {
   }
   if (!failure.empty()) outcome.material = ev.evaluations().empty() ? c.material : ev.evaluations().back().material;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall};
+  const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall, ev.seeds()};
   write_outputs(o, record, ev);
   fmt::print("{}", calibration_table(record));
   fmt::print("calibrate: {} tests in {:.0f} s -> {}/calibration.json, calibrated.yaml, report.md\n", ev.evaluations().size(),

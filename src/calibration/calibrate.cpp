@@ -49,8 +49,12 @@ bool within(double value, double target, double tolerance) { return std::abs(val
 
 class Calibration {
  public:
-  Calibration(Evaluator& ev, const CalibrationTargets& t, const CalibrationLog& log)
-      : ev_(ev), t_(t), cfg_(ev.base().calibration), log_(log), m_(ev.base().material) {}
+  // warm_start: a point found on fewer packings; the stages start from it and the elastic stage
+  // keeps its alpha, beta, gamma (no Fig. 8 sweep).
+  Calibration(Evaluator& ev, const CalibrationTargets& t, const CalibrationLog& log,
+              std::optional<Material> warm_start = std::nullopt)
+      : ev_(ev), t_(t), cfg_(ev.base().calibration), log_(log), m_(warm_start.value_or(ev.base().material)),
+        warm_(warm_start.has_value()) {}
 
   CalibrationOutcome run() {
     const auto has = [&](const char* s) { return std::find(cfg_.stages.begin(), cfg_.stages.end(), s) != cfg_.stages.end(); };
@@ -81,7 +85,7 @@ class Calibration {
     out_.elastic.reset(), out_.compression.reset(), out_.tension.reset();
     const auto final_material = material_json(m_);
     for (const Evaluation& e : ev_.evaluations()) {
-      if (material_json(e.material) != final_material || e.stop_after_peak) continue;
+      if (material_json(e.material) != final_material || e.stop_after_peak || e.measured.members != ev_.members()) continue;
       (e.kind == TestKind::elastic ? out_.elastic : e.kind == TestKind::compression ? out_.compression : out_.tension) =
           e.measured;
     }
@@ -112,6 +116,7 @@ class Calibration {
                                 t_.ductility_D05 ? fmt::format(" ({})", signed_error(*r.ductility_D05, *t_.ductility_D05)) : "");
         break;
     }
+    if (r.members > 1) result += fmt::format(" [mean of {} seeds]", r.members);
     if (!e.repeated)
       log_(fmt::format("calibrate: run {:>2} {:<9} {:<11} {}: {} ({:.1f} s{}{})", ev_.evaluations().size(), stage,
                        to_string(kind), parameters, result, e.wall_seconds, e.reused ? ", kept from an earlier run" : "",
@@ -132,6 +137,7 @@ class Calibration {
   }
 
   void elastic_stage() {
+    if (warm_) return elastic_constants(m_.young_modulus, m_.poisson_ratio);
     // Fig. 8: Kn = E Sint / D, Ks = kappa Kn, at the target modulus, with the case's MTL.
     Material base = m_;
     base.young_modulus = t_.young_modulus;
@@ -156,14 +162,18 @@ class Calibration {
     m_ = base;
     m_.micro_macro = out_.elastic_fit.coefficients;
     m_.stiffness_ratio.reset();
+    elastic_constants(t_.young_modulus, t_.poisson_ratio);
+  }
+
+  // The input modulus and Poisson's ratio of Eq. 2 at m_'s alpha, beta, gamma, from a first guess.
+  void elastic_constants(double modulus, double first_poisson_ratio) {
     // nu depends on Ks/Kn only, so on the input nu of Eq. 2; E is proportional to the input modulus at a
     // given Ks/Kn: nu is found first, each test also rescaling the modulus for the next.
     const auto describe = [&] {
       return fmt::format("E_in {:.5g} GPa, nu_in {:.5f}, alpha {:.4f}, beta {:.4f}, gamma {:.4f}", m_.young_modulus * 1e-9,
                          m_.poisson_ratio, m_.micro_macro.alpha, m_.micro_macro.beta, m_.micro_macro.gamma);
     };
-    double modulus = t_.young_modulus;
-    RootProblem p{"material.poisson_ratio", "nu", t_.poisson_ratio, 0.0, 0.999 * max_poisson_ratio(m_.micro_macro), t_.poisson_ratio,
+    RootProblem p{"material.poisson_ratio", "nu", t_.poisson_ratio, 0.0, 0.999 * max_poisson_ratio(m_.micro_macro), first_poisson_ratio,
                   cfg_.tolerance_poisson_ratio, 8, true};
     m_.poisson_ratio = solve(p, [&](double nu) {
       m_.poisson_ratio = nu;
@@ -271,13 +281,29 @@ class Calibration {
   const CalibrationConfig& cfg_;
   const CalibrationLog& log_;
   Material m_;
+  bool warm_ = false;
   CalibrationOutcome out_;
 };
 
 }  // namespace
 
 CalibrationOutcome calibrate(Evaluator& evaluator, const CalibrationTargets& targets, const CalibrationLog& log) {
-  return Calibration(evaluator, targets, log).run();
+  const int packings = evaluator.packing_count();
+  if (packings == 1) return Calibration(evaluator, targets, log).run();
+  // Two phases, for the cost: the whole search on the first seed alone, then the same stages on the
+  // ensemble from that point, where each unknown needs a correction of the order of the seed
+  // scatter (one or two evaluations) rather than a search.
+  evaluator.use_members(1);
+  log(fmt::format("calibrate: phase 1 of 2: the first seed ({}) alone", evaluator.seeds().front()));
+  const CalibrationOutcome first = Calibration(evaluator, targets, log).run();
+  evaluator.use_members(packings);
+  if (!first.converged) return first;
+  log(fmt::format("calibrate: phase 2 of 2: the mean over the seeds {} from phase 1's point",
+                  fmt::join(evaluator.seeds(), ", ")));
+  CalibrationOutcome out = Calibration(evaluator, targets, log, first.material).run();
+  out.identification = first.identification;
+  out.elastic_fit = first.elastic_fit;
+  return out;
 }
 
 }  // namespace cdem

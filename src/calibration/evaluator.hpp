@@ -1,7 +1,9 @@
-// The virtual tests of a calibration: one specimen packed once, linked again for each set of local
-// parameters, each test run in-process by the lab (UniaxialTest). Every evaluation is kept in
-// DIR/evaluations/<key>.json, the key a fingerprint of the case, the test and every material value,
-// so that a resumed calibration reads back what it already ran and takes the same path, bit for bit.
+// The virtual tests of a calibration: one specimen per seed packed once, linked again for each set
+// of local parameters, each test run in-process by the lab (UniaxialTest). An evaluation runs the
+// test on the first `members` packings and returns their mean (calibration/ensemble.hpp). Every
+// test is kept in DIR/evaluations/<key>.json, the key a fingerprint of the case, the seed, the test
+// and every material value, so that a resumed calibration reads back what it already ran and takes
+// the same path, bit for bit.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -11,24 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calibration/measured.hpp"
 #include "input/case.hpp"
 #include "lab/specimen.hpp"
 #include "lab/uniaxial_setup.hpp"
 #include "lab/uniaxial_test.hpp"
 
 namespace cdem {
-
-// What a calibration reads of a test.
-struct Measured {
-  double young_modulus = 0, poisson_ratio = 0;  // Pa, -
-  double peak_stress = 0, peak_strain = 0;      // Pa, -
-  std::optional<double> ductility_D05;          // compression
-  std::optional<double> fracture_energy;        // tension: the links' cracking dissipation per area, J/m^2
-  std::optional<double> post_peak_work;         // tension: the curve's post-peak work on the crack opening, J/m^2
-  std::uint64_t steps = 0;
-  bool quasi_static = true;
-  StopReason stop_reason = StopReason::running;
-};
 
 struct Evaluation {
   std::string stage;   // identification, elastic, strength, ductility
@@ -39,7 +30,9 @@ struct Evaluation {
   bool reused = false;      // read back from an earlier run of the calibration
   bool repeated = false;    // this calibration asked for it before (returned without a new test)
   std::optional<double> stop_after_peak;  // a compression stopped early (its peak only)
-  std::string key;
+  std::string key;                       // of the evaluation (its members' keys when it has one member)
+  std::vector<std::string> member_keys;  // of each seed's test, in the order of the seeds
+  std::vector<Measured> members;         // each seed's result (measured: their mean)
 };
 
 // The cap on the number of tests was reached.
@@ -50,25 +43,41 @@ class RunCapReached : public std::runtime_error {
 
 class Evaluator {
  public:
-  // `identity` is the text that identifies the case (program version, case text, overrides).
+  // `identity` is the text that identifies the case (program version, case text, overrides);
+  // `packings` one per seed, `seeds` theirs (the first one's is the case's specimen.seed). All the
+  // packings are members at first.
+  Evaluator(const Case& base, std::vector<SpecimenPacking> packings, std::vector<std::uint64_t> seeds, std::string out_dir,
+            std::string identity, int max_runs, bool resume);
   Evaluator(const Case& base, SpecimenPacking packing, std::string out_dir, std::string identity, int max_runs,
             bool resume);
+
+  // How many of the packings (the first ones) an evaluation tests, from 1 to packing_count().
+  void use_members(int count);
+  int members() const { return members_; }
+  int packing_count() const { return static_cast<int>(packings_.size()); }
+  const std::vector<std::uint64_t>& seeds() const { return seeds_; }
 
   // Runs (or reads back) the test of `kind` with `material`; throws RunCapReached beyond max_runs.
   // `stop_after_peak`: stop a compression test once its stress falls below this fraction of the
   // peak (0.9: the peak is passed, D0.5 not reached), instead of the case's post_peak_stress_ratio.
   Evaluation run(const std::string& stage, const Material& material, TestKind kind,
                  std::optional<double> stop_after_peak = std::nullopt);
-  // The curve.csv of an evaluation (docs/design.md's columns).
-  std::string curve_path(const Evaluation& e) const { return dir_ + "/" + e.key + ".curve.csv"; }
+  // The curve.csv of an evaluation's first member (docs/design.md's columns).
+  std::string curve_path(const Evaluation& e) const { return dir_ + "/" + e.member_keys.front() + ".curve.csv"; }
 
   const std::vector<Evaluation>& evaluations() const { return done_; }
   const Case& base() const { return base_; }
-  const SpecimenPacking& packing() const { return packing_; }
+  const SpecimenPacking& packing() const { return packings_.front(); }
 
  private:
+  // One seed's test: run, or read back with --resume.
+  Measured run_member(int member, const std::string& key, const std::string& stage, const Material& material,
+                      TestKind kind, std::optional<double> stop_after_peak, double& wall_seconds, bool& reused);
+
   Case base_;
-  SpecimenPacking packing_;
+  std::vector<SpecimenPacking> packings_;
+  std::vector<std::uint64_t> seeds_;
+  int members_ = 1;
   std::string dir_, identity_;
   int max_runs_;
   bool resume_;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <optional>
 
 #include "lab/uniaxial_test.hpp"
@@ -16,6 +17,7 @@ struct Row {
   double scale;       // to the unit of the label
   std::optional<double> target, achieved;
   double tolerance;
+  std::optional<double> sd;  // over the seeds of an ensemble calibration
 };
 
 std::vector<Row> rows(const CalibrationRecord& r) {
@@ -25,6 +27,10 @@ std::vector<Row> rows(const CalibrationRecord& r) {
     if (!m) return std::nullopt;
     return field(*m);
   };
+  const auto spread = [](const std::optional<Measured>& m, auto field) -> std::optional<double> {
+    if (!m || !m->spread) return std::nullopt;
+    return field(*m->spread);
+  };
   const auto E = from(o.elastic, [](const Measured& m) -> std::optional<double> { return m.young_modulus; });
   const auto nu = from(o.elastic, [](const Measured& m) -> std::optional<double> { return m.poisson_ratio; });
   const auto fc = from(o.compression, [](const Measured& m) -> std::optional<double> { return m.peak_stress; });
@@ -32,14 +38,29 @@ std::vector<Row> rows(const CalibrationRecord& r) {
   const auto gf = from(o.tension, [](const Measured& m) { return m.fracture_energy; });
   const auto d05 = from(o.compression, [](const Measured& m) { return m.ductility_D05; });
   const auto eps = from(o.compression, [](const Measured& m) -> std::optional<double> { return m.peak_strain; });
+  using S = MeasuredSpread;
+  const auto sd_E = spread(o.elastic, [](const S& s) -> std::optional<double> { return s.young_modulus; });
+  const auto sd_nu = spread(o.elastic, [](const S& s) -> std::optional<double> { return s.poisson_ratio; });
+  const auto sd_fc = spread(o.compression, [](const S& s) -> std::optional<double> { return s.peak_stress; });
+  const auto sd_ft = spread(o.tension, [](const S& s) -> std::optional<double> { return s.peak_stress; });
+  const auto sd_gf = spread(o.tension, [](const S& s) { return s.fracture_energy; });
+  const auto sd_d05 = spread(o.compression, [](const S& s) { return s.ductility_D05; });
+  const auto sd_eps = spread(o.compression, [](const S& s) -> std::optional<double> { return s.peak_strain; });
   const CalibrationTargets& t = r.targets;
-  return {{"young_modulus", "E (GPa)", 1e-9, t.young_modulus, E, cfg.tolerance_young_modulus},
-          {"poisson_ratio", "ν", 1, t.poisson_ratio, nu, cfg.tolerance_poisson_ratio},
-          {"compressive_strength", "fc (MPa)", 1e-6, t.compressive_strength, fc, cfg.tolerance_compressive_strength},
-          {"tensile_strength", "ft (MPa)", 1e-6, t.tensile_strength, ft, cfg.tolerance_tensile_strength},
-          {"fracture_energy", "G_F (J/m²)", 1, t.fracture_energy, gf, cfg.tolerance_fracture_energy},
-          {"ductility_D05", "D0.5 (1e-3)", 1e3, t.ductility_D05, d05, cfg.tolerance_ductility_D05},
-          {"peak_strain", "compression peak strain (1e-3)", 1e3, t.peak_strain, eps, 0}};
+  return {{"young_modulus", "E (GPa)", 1e-9, t.young_modulus, E, cfg.tolerance_young_modulus, sd_E},
+          {"poisson_ratio", "ν", 1, t.poisson_ratio, nu, cfg.tolerance_poisson_ratio, sd_nu},
+          {"compressive_strength", "fc (MPa)", 1e-6, t.compressive_strength, fc, cfg.tolerance_compressive_strength, sd_fc},
+          {"tensile_strength", "ft (MPa)", 1e-6, t.tensile_strength, ft, cfg.tolerance_tensile_strength, sd_ft},
+          {"fracture_energy", "G_F (J/m²)", 1, t.fracture_energy, gf, cfg.tolerance_fracture_energy, sd_gf},
+          {"ductility_D05", "D0.5 (1e-3)", 1e3, t.ductility_D05, d05, cfg.tolerance_ductility_D05, sd_d05},
+          {"peak_strain", "compression peak strain (1e-3)", 1e3, t.peak_strain, eps, 0, sd_eps}};
+}
+
+// "0.203 (0.7 %)": the sd in the row's unit and relative to the achieved value.
+std::string sd_text(const Row& row) {
+  if (!row.sd) return "-";
+  return fmt::format("{:.3g} ({:.1f} %)", *row.sd * row.scale,
+                     row.achieved && *row.achieved != 0 ? 100 * *row.sd / std::abs(*row.achieved) : 0.0);
 }
 
 nlohmann::ordered_json optional_json(const std::optional<double>& v) {
@@ -55,14 +76,17 @@ nlohmann::ordered_json calibration_json(const CalibrationRecord& r) {
   if (!r.outcome.stopped.empty()) j["stopped"] = r.outcome.stopped;
   j["stages"] = r.c.calibration.stages;
   j["parameters"] = material_json(r.outcome.material);
-  nlohmann::ordered_json achieved, targets, errors;
+  nlohmann::ordered_json achieved, targets, errors, sd;
   for (const Row& row : rows(r)) {
     achieved[row.key] = optional_json(row.achieved);
+    sd[row.key] = optional_json(row.sd);
     targets[row.key] = optional_json(row.target);
     errors[row.key] = row.achieved && row.target ? nlohmann::ordered_json((*row.achieved - *row.target) / *row.target)
                                                  : nlohmann::ordered_json();
   }
-  j["achieved"] = achieved;
+  j["seeds"] = r.seeds;
+  j["achieved"] = achieved;  // the mean over the seeds
+  j["sd"] = sd;              // over the seeds (null with one)
   j["targets"] = targets;
   j["fracture_energy_estimated"] = r.targets.fracture_energy_estimated;
   j["errors"] = errors;
@@ -83,7 +107,8 @@ nlohmann::ordered_json calibration_json(const CalibrationRecord& r) {
   nlohmann::ordered_json evals = nlohmann::ordered_json::array();
   for (const Evaluation& e : r.evaluations)
     evals.push_back({{"key", e.key}, {"stage", e.stage}, {"test", to_string(e.kind)}, {"material", material_json(e.material)},
-                     {"measured", measured_json(e.measured)}, {"wall_seconds", e.wall_seconds}, {"reused", e.reused}});
+                     {"measured", measured_json(e.measured)}, {"member_keys", e.member_keys},
+                     {"wall_seconds", e.wall_seconds}, {"reused", e.reused}});
   j["evaluations"] = evals;
   double test_seconds = 0;
   for (const Evaluation& e : r.evaluations) test_seconds += e.wall_seconds;
@@ -93,14 +118,17 @@ nlohmann::ordered_json calibration_json(const CalibrationRecord& r) {
 }
 
 std::string calibration_table(const CalibrationRecord& r) {
-  std::string out = fmt::format("{:<32} {:>10} {:>10} {:>9} {:>9}\n", "quantity", "achieved", "target", "error", "tolerance");
+  const bool ensemble = r.seeds.size() > 1;
+  std::string out = fmt::format("{:<32} {:>10} {:>10} {:>9} {:>9}{}\n", "quantity", ensemble ? "mean" : "achieved", "target",
+                                "error", "tolerance", ensemble ? fmt::format(" {:>16}", "sd over seeds") : "");
   for (const Row& row : rows(r)) {
     if (!row.achieved && !row.target) continue;
     const std::string a = row.achieved ? fmt::format("{:.4g}", *row.achieved * row.scale) : "-";
     const std::string t = row.target ? fmt::format("{:.4g}", *row.target * row.scale) : "-";
     const std::string e = row.achieved && row.target ? fmt::format("{:+.2f}%", 100 * (*row.achieved - *row.target) / *row.target) : "-";
     const std::string tol = row.tolerance > 0 && row.target ? fmt::format("{:g}%", 100 * row.tolerance) : "-";
-    out += fmt::format("{:<32} {:>10} {:>10} {:>9} {:>9}\n", row.label, a, t, e, tol);
+    out += fmt::format("{:<32} {:>10} {:>10} {:>9} {:>9}{}\n", row.label, a, t, e, tol,
+                       ensemble ? fmt::format(" {:>16}", sd_text(row)) : "");
   }
   return out;
 }
@@ -133,14 +161,18 @@ std::string calibration_markdown(const CalibrationRecord& r) {
                     m.tension_cutoff * 1e-6, m.cohesion * 1e-6, m.softening, m.mtl.beta_r, m.mtl.eta,
                     m.friction_angle_cohesive);
   md += "## Achieved against the targets (the paper's Table 6)\n\n";
-  md += "| quantity | achieved | target | error | tolerance |\n| --- | ---: | ---: | ---: | ---: |\n";
+  if (r.seeds.size() > 1)
+    md += fmt::format("Each value is the mean over the packings of the seeds {} (calibration.seeds), the standard deviation "
+                      "beside it.\n\n", fmt::join(r.seeds, ", "));
+  md += "| quantity | achieved | target | error | tolerance | sd over seeds |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Row& row : rows(r)) {
     if (!row.achieved && !row.target) continue;
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", row.label,
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", row.label,
                       row.achieved ? fmt::format("{:.4g}", *row.achieved * row.scale) : "–",
                       row.target ? fmt::format("{:.4g}", *row.target * row.scale) : "–",
                       row.achieved && row.target ? fmt::format("{:+.2f} %", 100 * (*row.achieved - *row.target) / *row.target) : "–",
-                      row.tolerance > 0 && row.target ? fmt::format("{:g} %", 100 * row.tolerance) : "reported only");
+                      row.tolerance > 0 && row.target ? fmt::format("{:g} %", 100 * row.tolerance) : "reported only",
+                      sd_text(row));
   }
   if (r.targets.fracture_energy_estimated)
     md += "\nG_F target estimated with fib Model Code 2010, G_F = 73 fcm^0.18 N/m (no targets.fracture_energy given).\n";

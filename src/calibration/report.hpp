@@ -2,6 +2,7 @@
 // targets, errors, every evaluation, wall time) and report.md (the paper's Tables 4, 5 and 6 for
 // this concrete, side by side with the targets).
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct CalibrationRecord {
   const CalibrationOutcome& outcome;
   const std::vector<Evaluation>& evaluations;
   double wall_seconds = 0;
+  std::vector<std::uint64_t> seeds;  // of the packings whose mean was fitted
 };
 
 nlohmann::ordered_json calibration_json(const CalibrationRecord& r);

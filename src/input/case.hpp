@@ -33,7 +33,8 @@ struct CalibrationConfig {
   // Bounds of the free parameters: [low, high].
   std::array<double, 2> bounds_tension_cutoff{0.3e6, 30e6}, bounds_cohesion{0.3e6, 300e6};
   std::array<double, 2> bounds_softening{0.5, 60}, bounds_eta{0.5, 60};
-  int max_runs = 60;  // virtual tests in all, the κ sweep included
+  int max_runs = 60;  // evaluations (parameter sets) in all, the κ sweep included
+  int seeds = 3;      // packings each parameter set is tested on: specimen.seed, + 1, ... (their mean is fitted)
 };
 
 struct Case : LabCase {

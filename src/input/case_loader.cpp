@@ -157,6 +157,7 @@ CalibrationConfig read_calibration(yaml::Map m, const TargetsConfig& targets) {
   read_bounds(bounds, "eta", c.bounds_eta);
   bounds.done();
   m.get("max_runs", c.max_runs, Range::ge(1));
+  m.get("seeds", c.seeds, Range::in("[]", 1, 50));
   m.done();
   return c;
 }

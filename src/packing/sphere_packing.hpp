@@ -13,4 +13,7 @@ struct SpherePacking {
   std::size_t size() const { return centre.size(); }
 };
 
+// The same spheres, bit for bit, in the same order.
+inline bool same_spheres(const SpherePacking& a, const SpherePacking& b) { return a.centre == b.centre && a.radius == b.radius; }
+
 }  // namespace cdem

@@ -79,6 +79,41 @@ TEST(CalibrateCommand, TheThreadCountDoesNotChangeTheParameters) {
             std::string::npos) << yaml;
 }
 
+// calibration.seeds: the elastic stage fits the mean over three packings; calibration.json gives the
+// seeds and the sd beside each target, the mean is that of the seeds' own tests, and the report and
+// the calibrated case name the seeds. A specimen whose packing ignores its seed calibrates on one.
+TEST(CalibrateCommand, AnEnsembleFitsTheMeanOverTheSeeds) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  const std::string args = "calibrate tiny.yaml -q --threads 1 --set \"calibration.stages=[elastic]\" --set calibration.seeds=3 "
+                           "--set calibration.tolerance.poisson_ratio=0.05 --set calibration.tolerance.young_modulus=0.05";
+  const CliRun r = run_cdem(dir.path(), args + " -o three");
+  ASSERT_EQ(r.status, 0) << describe(r);
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "three/calibration.json"));
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({1, 2, 3}));
+  ASSERT_TRUE(j["sd"]["young_modulus"].is_number());
+  EXPECT_GT(j["sd"]["young_modulus"].get<double>(), 0.0);  // three different packings
+  EXPECT_NEAR(j["achieved"]["young_modulus"].get<double>(), 30e9, 0.05 * 30e9);
+  // The last evaluation is the final elastic test on the three packings: its E is their mean.
+  const auto& last = j["evaluations"].back();
+  ASSERT_EQ(last["member_keys"].size(), 3u);
+  double sum = 0;
+  for (const auto& key : last["member_keys"])
+    sum += nlohmann::json::parse(read_text(dir.path() / "three/evaluations" / (key.get<std::string>() + ".json")))
+               ["measured"]["young_modulus"].get<double>();
+  EXPECT_DOUBLE_EQ(last["measured"]["young_modulus"].get<double>(), sum / 3);
+  EXPECT_DOUBLE_EQ(j["achieved"]["young_modulus"].get<double>(), sum / 3);
+  EXPECT_NE(read_text(dir.path() / "three/report.md").find("seeds 1, 2, 3"), std::string::npos);
+  EXPECT_NE(read_text(dir.path() / "three/calibrated.yaml").find("seeds 1, 2, 3"), std::string::npos);
+
+  const CliRun exact = run_cdem(dir.path(), args + " -o exact --set specimen.mesh_jitter=0");
+  ASSERT_EQ(exact.status, 0) << describe(exact);
+  EXPECT_NE(exact.err.find("packs the same spheres as seed 1"), std::string::npos) << exact.err;
+  const auto k = nlohmann::json::parse(read_text(dir.path() / "exact/calibration.json"));
+  EXPECT_EQ(k["seeds"], nlohmann::json::array({1}));
+  EXPECT_TRUE(k["sd"]["young_modulus"].is_null());
+}
+
 TEST(CalibrateCommand, BadCalibrationKeysNameThemselves) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);
@@ -91,6 +126,9 @@ TEST(CalibrateCommand, BadCalibrationKeysNameThemselves) {
   r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set calibration.bounds.cohesion=[5e6,1e6]");
   EXPECT_EQ(r.status, 2) << describe(r);
   EXPECT_NE(r.err.find("calibration.bounds.cohesion"), std::string::npos) << r.err;
+  r = run_cdem(dir.path(), "calibrate tiny.yaml -o out --set calibration.seeds=0");
+  EXPECT_EQ(r.status, 2) << describe(r);
+  EXPECT_NE(r.err.find("calibration.seeds"), std::string::npos) << r.err;
 }
 
 }  // namespace
