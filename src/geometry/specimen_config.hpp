@@ -51,7 +51,7 @@ struct SpecimenConfig {
   double tets_per_width = 4;                    // mesh density across the smallest width
   std::optional<double> element_size;           // m; overrides tets_per_width when given
   BoxMesh box_mesh = BoxMesh::structured;       // box only
-  double mesh_jitter = 0;                       // structured box: nodes moved by up to this fraction of a cell,
+  double mesh_jitter = 0.15;                    // structured box: nodes moved by up to this fraction of a cell,
                                                 // drawn from the seed (geometry/grid_jitter.hpp)
   double radius_ratio = 3;                      // rmax / rmin
   double target_compactness = 0.615;            // densification stops at this DE volume / specimen volume (0: none);

@@ -78,10 +78,16 @@ TEST(Mesher, ReferenceBox) {
   RecordProperty("tets", static_cast<int>(m.tets.size()));
 }
 
-// The structured box (the default): round(L_i / h) cells along each axis, six tets a cell, every
-// node on the grid. The paper's reference: 9 x 4 x 4 cells of 0.05 m.
+// The exact structured box (mesh_jitter 0): round(L_i / h) cells along each axis, six tets a cell,
+// every node on the grid. The paper's reference: 9 x 4 x 4 cells of 0.05 m.
+SpecimenConfig exact_grid() {
+  SpecimenConfig s = box();
+  s.mesh_jitter = 0;
+  return s;
+}
+
 TEST(Mesher, StructuredBoxIsAGridOfSixTetCells) {
-  const TetMesh m = mesh_specimen(box());
+  const TetMesh m = mesh_specimen(exact_grid());
   expect_valid(m);
   EXPECT_EQ(m.tets.size(), 6u * 9 * 4 * 4);
   EXPECT_EQ(m.nodes.size(), 10u * 5 * 5);
@@ -89,7 +95,7 @@ TEST(Mesher, StructuredBoxIsAGridOfSixTetCells) {
     for (int i = 0; i < 3; ++i) ASSERT_NEAR(p[i] / 0.05, std::round(p[i] / 0.05), 1e-9) << p[i];
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     ASSERT_NEAR(tet_volume(m, t), 0.05 * 0.05 * 0.05 / 6, 1e-12 * 0.018) << "tet " << t;
-  SpecimenConfig s = box();
+  SpecimenConfig s = exact_grid();
   s.tets_per_width = 7;  // h = 0.2 / 7: 0.45 / h = 15.75 -> 16 cells along x
   EXPECT_EQ(mesh_specimen(s).tets.size(), 6u * 16 * 7 * 7);
 }
@@ -97,9 +103,9 @@ TEST(Mesher, StructuredBoxIsAGridOfSixTetCells) {
 // specimen.mesh_jitter: the seed moves the grid's nodes (a face node within its face), the tets stay
 // valid and fill the same box; the same seed gives the same mesh, another seed another one.
 TEST(Mesher, JitteredGridKeepsTheBoxAndFollowsTheSeed) {
-  const TetMesh grid = mesh_specimen(box());
+  const TetMesh grid = mesh_specimen(exact_grid());
   SpecimenConfig s = box();
-  s.mesh_jitter = 0.15;
+  EXPECT_EQ(s.mesh_jitter, 0.15);  // the default: a disordered packing, one per seed
   const TetMesh a = mesh_specimen(s), again = mesh_specimen(s);
   s.seed = 2;
   const TetMesh b = mesh_specimen(s);
