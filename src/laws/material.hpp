@@ -60,8 +60,8 @@ struct Material {
   double softening = 13;                 // zeta, -
   SofteningRegularisation softening_regularisation = SofteningRegularisation::none;
   // l_ref, m: the link length at which a regularised link softens with zeta itself (the mean D_init of
-  // the reference prism at 4 tetrahedra per width, docs/model.md 1.4).
-  double softening_reference_length = 0.0122;
+  // the reference prism at 4 tetrahedra per width, 0.0149 m; docs/model.md 1.4).
+  double softening_reference_length = 0.015;
   double friction_angle_cohesive = 30;   // Phi_i, degrees
   double friction_angle_contact = 30;    // Phi_c, degrees
   MomentTransferLaw mtl;
