@@ -10,6 +10,8 @@ specimen:
   size: [0.45, 0.20, 0.20]
   tets_per_width: 4
   box_mesh: structured
+  mesh_jitter: 0               # the exact grid and the bare skin: the packing of the recorded speed figures
+  skin: bare
   target_compactness: 0.615
   radius_ratio: 3
   platen_thickness: 0.025

@@ -6,6 +6,8 @@ specimen:
   size: [2.0, 1.0, 1.0]
   element_size: 0.05
   box_mesh: structured
+  mesh_jitter: 0               # the exact grid and the bare skin: the packing of the recorded speed figures
+  skin: bare
   target_compactness: 0.615
   radius_ratio: 3
   platen_thickness: 0.025

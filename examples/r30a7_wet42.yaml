@@ -7,8 +7,10 @@ specimen:
   shape: box
   size: [0.45, 0.20, 0.20]
   tets_per_width: 4
-  box_mesh: structured         # a grid of cells of six tets, "4 tetrahedra per side" (paper, Fig. 2)
-  target_compactness: 0.615    # 8 952 DEs (paper: 8 630); at 7 tets per width 44 422 (paper: 48 243)
+  box_mesh: structured         # a grid of cells of six tets, "4 tetrahedra per side" (paper, Fig. 2),
+                               # its nodes jittered by the seed (mesh_jitter 0.15, the default)
+  target_compactness: 0.615    # 9 384 DEs (paper: 8 630); at 7 tets per width 45 534 (paper: 48 243)
+  skin: bare                   # the paper's linking (the default, linked, is beyond the paper)
   radius_ratio: 3
   platen_thickness: 0.025
   coordination: 12

@@ -59,7 +59,7 @@ struct SpecimenConfig {
   double platen_thickness = 0.025;              // m, DEs within this distance of each x end
   double coordination = 12;                     // target mean number of links per counted DE
   CoordinationCount coordination_over = CoordinationCount::interior;
-  SkinLinks skin = SkinLinks::bare;
+  SkinLinks skin = SkinLinks::linked;  // the least size and resolution effect (docs/physics-notes.md "The skin")
   std::uint64_t seed = 1;
   double max_particles = 2e6;                   // a mesh whose packing is estimated above this is refused
 };
