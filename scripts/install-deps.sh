@@ -9,7 +9,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin  # MPI ranks (CMake option CDEM_MPI, on by default)
   clang libclang-rt-dev   # scripts/fuzz.sh: libFuzzer (libclang-rt is only recommended by clang)
   libomp-dev              # scripts/fuzz.sh too: clang's omp.h and libomp (GCC's builds use libgomp)
-  python3 python3-numpy python3-matplotlib python3-vtk9
+  python3 python3-numpy python3-matplotlib python3-vtk9 python3-yaml   # python3-yaml: scripts/transfer_report.py
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "calibration/monotone_root.hpp"
 #include "core/error.hpp"
@@ -200,29 +202,46 @@ class Calibration {
                        m_.cohesion * 1e-6, m_.mtl.eta);
   }
 
-  // ft from T (proportional), then G_F from zeta, alternately, at the current C0 and eta.
+  // ft and G_F from T and zeta at the current C0 and eta. ft is nearly proportional to T and the
+  // fracture energy nearly to T^2 (a link dissipates T^2 (1 + zeta) D_init / (2 E_n) per area,
+  // docs/model.md 1.4), but ft also moves with zeta (by 25 % from zeta 13 to 6 with the linked skin),
+  // so solving one after the other converges slowly. Each tension test therefore also rescales T by
+  // target/ft, and zeta is solved on the fracture energy the test predicts at that rescaled T,
+  // G_F (ft_target / ft)^2: one root in zeta, T following it; then T alone while G_F holds.
   void tension_parameters() {
+    const auto tension = [&] {
+      const Measured r = test("strength", TestKind::tension, strength_parameters());
+      if (r.stop_reason != StopReason::post_peak || !r.fracture_energy)
+        throw RunError("a tension test reached test.stop.max_strain before softening past its peak: "
+                       "its fracture energy is incomplete (raise test.stop.max_strain)");
+      return r;
+    };
+    const auto rescaled = [&](const Measured& r) {
+      return std::clamp(m_.tension_cutoff * t_.tensile_strength / r.peak_stress, cfg_.bounds_tension_cutoff[0],
+                        cfg_.bounds_tension_cutoff[1]);
+    };
     for (int round = 0; round < 4; ++round) {
-      m_.tension_cutoff = solve({"material.tension_cutoff", "ft", t_.tensile_strength, cfg_.bounds_tension_cutoff[0],
-                                 cfg_.bounds_tension_cutoff[1], m_.tension_cutoff, cfg_.tolerance_tensile_strength, 8, true},
-                                [&](double x) {
-                                  m_.tension_cutoff = x;
-                                  return test("strength", TestKind::tension, strength_parameters()).peak_stress;
-                                });
-      m_.softening = solve({"material.softening", "G_F", t_.fracture_energy, cfg_.bounds_softening[0],
+      std::vector<std::pair<double, double>> cutoff_of;  // zeta tried -> T rescaled after its test
+      double cutoff = m_.tension_cutoff;
+      m_.softening = solve({"material.softening", "G_F at ft", t_.fracture_energy, cfg_.bounds_softening[0],
                             cfg_.bounds_softening[1], m_.softening, cfg_.tolerance_fracture_energy, 8, true},
                            [&](double x) {
                              m_.softening = x;
-                             const Measured r = test("strength", TestKind::tension, strength_parameters());
-                             if (r.stop_reason != StopReason::post_peak || !r.fracture_energy)
-                               throw RunError("a tension test reached test.stop.max_strain before softening past its peak: "
-                                              "its fracture energy is incomplete (raise test.stop.max_strain)");
-                             return *r.fracture_energy;
+                             m_.tension_cutoff = cutoff;
+                             const Measured r = tension();
+                             const double ratio = t_.tensile_strength / r.peak_stress;
+                             cutoff = rescaled(r);
+                             cutoff_of.emplace_back(x, cutoff);
+                             return *r.fracture_energy * ratio * ratio;
                            });
-      const Measured r = test("strength", TestKind::tension, strength_parameters());
-      if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength) && r.fracture_energy &&
-          within(*r.fracture_energy, t_.fracture_energy, cfg_.tolerance_fracture_energy))
-        return;
+      for (const auto& [zeta, t] : cutoff_of)
+        if (zeta == m_.softening) m_.tension_cutoff = t;
+      for (int k = 0; k < 4; ++k) {
+        const Measured r = tension();
+        if (!within(*r.fracture_energy, t_.fracture_energy, cfg_.tolerance_fracture_energy)) break;  // zeta again
+        if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength)) return;
+        m_.tension_cutoff = rescaled(r);
+      }
     }
     throw RunError("T and zeta did not meet ft and G_F together in 4 rounds: loosen calibration.tolerance");
   }
