@@ -39,8 +39,9 @@ void write_outputs(const CalibrateOptions& o, const CalibrationRecord& r, const 
   write_file_atomically(dir + "/calibration.json", calibration_json(r).dump(2) + "\n");
   write_file_atomically(dir + "/report.md", calibration_markdown(r));
   const std::string header = fmt::format(
-      "Written by cdem calibrate {} -o {}{}, on the packings of the seeds {} (their mean fitted).\n{}\nRun it: cdem run {}/calibrated.yaml -o OUT (it reproduces calibration.json's "
-      "achieved values).",
+      "Written by cdem calibrate {} -o {}{}, on the packings of the seeds {} (their mean fitted).\n{}\nRun it: cdem run "
+      "{}/calibrated.yaml -o OUT (on the first seed it reproduces that seed's tests; calibration.json's achieved values "
+      "are the mean over the seeds, its sd their scatter).",
       o.file, dir, o.common.overrides.empty() ? "" : " with --set overrides", fmt::join(r.seeds, ", "),
       r.outcome.converged ? fmt::format("The stages run ({}) met their targets within tolerance.", fmt::join(r.c.calibration.stages, ", "))
                           : "NOT CONVERGED: " + r.outcome.stopped,

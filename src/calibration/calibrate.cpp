@@ -247,21 +247,47 @@ class Calibration {
   }
 
   // C0 for fc. The strength stage needs the peak only: its tests stop at 0.9 of it, past the peak
-  // (about 40 % fewer steps); the ductility stage's run on to D0.5.
-  double compressive_strength(const std::string& stage, std::optional<double> stop_after_peak) {
-    return solve({"material.cohesion", "fc", t_.compressive_strength, cfg_.bounds_cohesion[0], cfg_.bounds_cohesion[1],
-                  m_.cohesion, cfg_.tolerance_compressive_strength, 8, true},
-                 [&](double x) {
-                   m_.cohesion = x;
-                   return test(stage, TestKind::compression, strength_parameters(), stop_after_peak).peak_stress;
-                 });
+  // (about 40 % fewer steps); the ductility stage's run on to D0.5. Sets m_.cohesion.
+  // Past some C0 no link fails in shear before the peak, and fc stops growing (the same fc, bit for
+  // bit, at every larger C0; 65.1 MPa for C50 at eta = 5 on the jittered prism): a target above that
+  // plateau is out of reach of C0, and eta, which raises it (the paper's Fig. 15), is solved for fc
+  // at the plateau's C0 instead.
+  void compressive_strength(const std::string& stage, std::optional<double> stop_after_peak) {
+    struct Plateau {
+      double cohesion;
+    };
+    const auto fc = [&] { return test(stage, TestKind::compression, strength_parameters(), stop_after_peak).peak_stress; };
+    std::vector<RootSample> seen;
+    try {
+      m_.cohesion = solve({"material.cohesion", "fc", t_.compressive_strength, cfg_.bounds_cohesion[0], cfg_.bounds_cohesion[1],
+                           m_.cohesion, cfg_.tolerance_compressive_strength, 8, true},
+                          [&](double x) {
+                            m_.cohesion = x;
+                            const double y = fc();
+                            for (const RootSample& s : seen)  // a larger C0 that changed nothing, below the target
+                              if (x != s.x && y == s.y && y < t_.compressive_strength) throw Plateau{std::min(x, s.x)};
+                            seen.push_back({x, y});
+                            return y;
+                          });
+      return;
+    } catch (const Plateau& p) {
+      m_.cohesion = p.cohesion;
+    }
+    log_(fmt::format("calibrate: fc no longer grows with C0 beyond {:.4g} MPa (no shear failure before the peak): eta "
+                     "is solved for fc", m_.cohesion * 1e-6));
+    m_.mtl.eta = solve({"material.mtl.eta", "fc", t_.compressive_strength, cfg_.bounds_eta[0], cfg_.bounds_eta[1], m_.mtl.eta,
+                        cfg_.tolerance_compressive_strength, 8, false},
+                       [&](double x) {
+                         m_.mtl.eta = x;
+                         return fc();
+                       });
   }
 
   // Tension, then C0 from compression, until ft still holds with the new C0.
   void strength_stage() {
     for (int round = 0; round < 3; ++round) {
       tension_parameters();
-      m_.cohesion = compressive_strength("strength", 0.9);
+      compressive_strength("strength", 0.9);
       const Measured r = test("strength", TestKind::tension, strength_parameters());
       if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength)) return;
     }
@@ -283,7 +309,7 @@ class Calibration {
                                             "(raise test.stop.max_strain)");
                            return *r.ductility_D05;
                          });
-      m_.cohesion = compressive_strength("ductility", std::nullopt);
+      compressive_strength("ductility", std::nullopt);
       const Measured c = test("ductility", TestKind::compression, strength_parameters());
       const Measured t = test("ductility", TestKind::tension, strength_parameters());
       const bool ft_ok = within(t.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength);
