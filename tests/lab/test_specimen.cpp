@@ -31,15 +31,17 @@ void expect_isotropic(const Assembly& a) {
 TEST(LabSpecimen, ReferenceBoxHasThePapersFigures) {
   const Case c;
   const Assembly a = build_specimen(c).assembly;
-  EXPECT_GE(a.spheres.size(), 7500u);  // 8 952 measured
+  EXPECT_GE(a.spheres.size(), 7500u);  // 9 384 measured (the jittered grid, seed 1)
   EXPECT_LE(a.spheres.size(), 9800u);
   EXPECT_NEAR(a.coordination_interior, 12, 0.05);
-  EXPECT_LT(a.coordination, 11);  // the surface DEs, about half of them, have fewer links
+  // The surface DEs, about half of them, have fewer links, even with the linked skin (11.21 against
+  // 10.62 with the bare one).
+  EXPECT_LT(a.coordination, a.coordination_interior - 0.5);
   EXPECT_GE(a.compactness, 0.60);
   const auto [r_min, r_max] = std::minmax_element(a.spheres.radius.begin(), a.spheres.radius.end());
   EXPECT_NEAR(*r_max / *r_min, 3.0, 0.01);
   const double r_mean = std::accumulate(a.spheres.radius.begin(), a.spheres.radius.end(), 0.0) / a.spheres.size();
-  EXPECT_NEAR(r_mean, 0.006, 0.0003);  // 0.595 cm measured
+  EXPECT_NEAR(r_mean, 0.006, 0.0003);  // 0.592 cm measured
   expect_isotropic(a);  // 0.328-0.339 measured
   const double tol = tolerance(a);
   for (std::size_t i = 0; i < a.spheres.size(); ++i)
