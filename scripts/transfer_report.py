@@ -37,7 +37,8 @@ def error(v, target):
 def main():
     case_file, out = sys.argv[1], sys.argv[2]
     with open(case_file) as f:
-        targets = (yaml.safe_load(f) or {}).get("targets", {}) or {}
+        # PyYAML reads 30e9 (no dot) as a string: every target is a number.
+        targets = {k: float(v) for k, v in ((yaml.safe_load(f) or {}).get("targets", {}) or {}).items()}
     print(f"# What transfers: `{case_file}` on packings it was not calibrated on\n")
     seeds = rows(os.path.join(out, "seeds"))
     if seeds:
@@ -53,7 +54,7 @@ def main():
             sd = statistics.stdev(vs) if len(vs) > 1 else 0.0
             target = targets.get(key)
             print(f"| {label} | {', '.join(f'{v * scale:.4g}' for v in vs)} | {mean * scale:.4g} | {sd * scale:.3g} | "
-                  f"{100 * sd / abs(mean):.1f} % | {target * scale if target else '–'} | {error(mean, target)} |")
+                  f"{100 * sd / abs(mean):.1f} % | {f'{target * scale:.4g}' if target else '–'} | {error(mean, target)} |")
         print()
     for name, key, title in (("resolution", "specimen.tets_per_width", "Resolution (tets per width)"),
                              ("sizes", "specimen.size", "Specimen size H x L x W (m)")):
