@@ -473,6 +473,22 @@ def seeds(runs, md):
     md.append("")
 
 
+def transfer(md, doc=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "transfer.md")):
+    """What transfers: docs/transfer.md (scripts/transfer-study.sh's measurements of the calibrated C50 on
+    other seeds, resolutions and sizes: the paper's Tables 1, 2 and 7 with a set calibrated on the
+    reference prism), its sections one level down."""
+    if not os.path.exists(doc):
+        return
+    with open(doc) as f:
+        lines = f.read().splitlines()
+    md.append("## What transfers: Tables 1, 2 and 7 with the set calibrated on the reference prism\n")
+    md.append("From [transfer.md](transfer.md) (`scripts/transfer-study.sh`), on the default packing (jittered grid, "
+              "linked skin); the rows above use the paper's own parameters.\n")
+    for line in lines[1:]:
+        md.append("#" + line if line.startswith("## ") else line)
+    md.append("")
+
+
 def main(runs, out_md, figures):
     os.makedirs(figures, exist_ok=True)
     try:
@@ -495,6 +511,7 @@ def main(runs, out_md, figures):
     figures_curves(runs, md, figures)
     calibrations(runs, md)
     seeds(runs, md)
+    transfer(md)
     seconds = wall_seconds(runs)
     md.append("## Cost\n")
     md.append("| study | wall time of its tests (s) |")
