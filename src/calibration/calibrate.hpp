@@ -2,10 +2,13 @@
 // in the paper's order (sections 3.2, 3.3, 4.4, 4.5):
 //   elastic    alpha, beta, gamma from elastic tests at Ks/Kn from 0 to 1 (Fig. 8), then the input
 //              modulus (E is linear in it) and Poisson's ratio of Eq. 2 until E and nu are met;
-//   strength   T from tension for ft and zeta for the fracture energy G_F (the paper's "rather
-//              brittle" tension, made a criterion), alternately, then C0 from compression for fc;
+//   strength   T and zeta from tension for ft and the fracture energy G_F (the paper's "rather
+//              brittle" tension, made a criterion), together, then C0 from compression for fc (eta
+//              when fc no longer grows with C0);
 //   ductility  eta for D0.5 in compression, C0 again for fc (beyond the paper).
 // Each unknown is found on a response that must be monotone in it (calibration/monotone_root.hpp).
+// With several packings (Evaluator::packing_count) the stages run on the first alone, then on all
+// of them from that point, fitting their mean (calibration/ensemble.hpp).
 #pragma once
 #include <functional>
 #include <optional>
