@@ -116,13 +116,20 @@ void run_calibration(const CalibrateOptions& o) {
     failure = e.what();
     bad_input = true;
   }
-  if (!failure.empty()) outcome.material = ev.evaluations().empty() ? c.material : ev.evaluations().back().material;
+  if (!failure.empty()) {
+    outcome.material = ev.evaluations().empty() ? c.material : ev.evaluations().back().material;
+    outcome.members = ev.members();  // the phase it stopped in
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall, ev.seeds()};
+  // The seeds whose mean the results are (the first seed alone when the first phase did not end).
+  const std::vector<std::uint64_t> fitted_seeds(ev.seeds().begin(), ev.seeds().begin() + outcome.members);
+  const CalibrationRecord record{c, targets, outcome, ev.evaluations(), wall, fitted_seeds};
   write_outputs(o, record, ev);
   fmt::print("{}", calibration_table(record));
-  fmt::print("calibrate: {} tests in {:.0f} s -> {}/calibration.json, calibrated.yaml, report.md\n", ev.evaluations().size(),
-             wall, o.out_dir);
+  std::size_t tests = 0;
+  for (const Evaluation& e : ev.evaluations()) tests += e.members.size();
+  fmt::print("calibrate: {} parameter sets ({} tests, some shared) in {:.0f} s -> {}/calibration.json, calibrated.yaml, "
+             "report.md\n", ev.evaluations().size(), tests, wall, o.out_dir);
   if (bad_input) throw InputError(failure);
   if (!failure.empty()) throw RunError(failure);
   if (!outcome.converged)

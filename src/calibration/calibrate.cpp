@@ -252,7 +252,8 @@ class Calibration {
   // bit, at every larger C0; 65.1 MPa for C50 at eta = 5 on the jittered prism): a target above that
   // plateau is out of reach of C0, and eta, which raises it (the paper's Fig. 15), is solved for fc
   // at the plateau's C0 instead.
-  void compressive_strength(const std::string& stage, std::optional<double> stop_after_peak) {
+  // eta_for_plateau: false in the ductility stage, whose eta is D0.5's: a plateau is then refused.
+  void compressive_strength(const std::string& stage, std::optional<double> stop_after_peak, bool eta_for_plateau) {
     struct Plateau {
       double cohesion;
     };
@@ -273,6 +274,12 @@ class Calibration {
     } catch (const Plateau& p) {
       m_.cohesion = p.cohesion;
     }
+    if (!eta_for_plateau)
+      throw InputError(fmt::format("{}: targets.compressive_strength = {:g} MPa is out of reach at the eta that meets "
+                                   "targets.ductility_D05 (eta = {:.4g}): fc no longer grows with C0 beyond {:.4g} MPa (no "
+                                   "shear failure before the peak); lower one of the two targets, or leave ductility out "
+                                   "of calibration.stages",
+                                   ev_.base().file, t_.compressive_strength * 1e-6, m_.mtl.eta, m_.cohesion * 1e-6));
     log_(fmt::format("calibrate: fc no longer grows with C0 beyond {:.4g} MPa (no shear failure before the peak): eta "
                      "is solved for fc", m_.cohesion * 1e-6));
     m_.mtl.eta = solve({"material.mtl.eta", "fc", t_.compressive_strength, cfg_.bounds_eta[0], cfg_.bounds_eta[1], m_.mtl.eta,
@@ -287,7 +294,7 @@ class Calibration {
   void strength_stage() {
     for (int round = 0; round < 3; ++round) {
       tension_parameters();
-      compressive_strength("strength", 0.9);
+      compressive_strength("strength", 0.9, true);
       const Measured r = test("strength", TestKind::tension, strength_parameters());
       if (within(r.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength)) return;
     }
@@ -309,7 +316,7 @@ class Calibration {
                                             "(raise test.stop.max_strain)");
                            return *r.ductility_D05;
                          });
-      compressive_strength("ductility", std::nullopt);
+      compressive_strength("ductility", std::nullopt, false);
       const Measured c = test("ductility", TestKind::compression, strength_parameters());
       const Measured t = test("ductility", TestKind::tension, strength_parameters());
       const bool ft_ok = within(t.peak_stress, t_.tensile_strength, cfg_.tolerance_tensile_strength);
@@ -338,16 +345,24 @@ CalibrationOutcome calibrate(Evaluator& evaluator, const CalibrationTargets& tar
   // Two phases, for the cost: the whole search on the first seed alone, then the same stages on the
   // ensemble from that point, where each unknown needs a correction of the order of the seed
   // scatter (one or two evaluations) rather than a search.
+  // An exception leaves the evaluator on the phase it stopped in: evaluator.members() says which.
   evaluator.use_members(1);
   log(fmt::format("calibrate: phase 1 of 2: the first seed ({}) alone", evaluator.seeds().front()));
-  const CalibrationOutcome first = Calibration(evaluator, targets, log).run();
-  evaluator.use_members(packings);
+  CalibrationOutcome first = Calibration(evaluator, targets, log).run();
   if (!first.converged) return first;
+  evaluator.use_members(packings);
   log(fmt::format("calibrate: phase 2 of 2: the mean over the seeds {} from phase 1's point",
                   fmt::join(evaluator.seeds(), ", ")));
   CalibrationOutcome out = Calibration(evaluator, targets, log, first.material).run();
+  out.members = packings;
   out.identification = first.identification;
   out.elastic_fit = first.elastic_fit;
+  if (!out.converged && !out.elastic && !out.compression && !out.tension) {
+    // The cap stopped phase 2 before it tested a point on every seed: phase 1's results stand.
+    first.converged = false;
+    first.stopped = out.stopped;
+    return first;
+  }
   return out;
 }
 

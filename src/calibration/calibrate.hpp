@@ -37,6 +37,7 @@ struct CalibrationOutcome {
   std::optional<Measured> elastic, compression, tension;  // the tests at the final parameters
   bool converged = false;
   std::string stopped;      // why it stopped before convergence (empty when converged)
+  int members = 1;          // packings (the first ones) whose mean the results above are
 };
 
 // One line per evaluation (stage, parameters, result, error, time), for the progress on stderr.

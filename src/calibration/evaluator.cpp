@@ -192,7 +192,7 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
   e.key = key;
   e.member_keys = member_keys;
   e.stop_after_peak = stop_after_peak;
-  e.reused = true;
+  bool any_run = false, all_read_back = true;  // of the members not taken from an earlier evaluation
   for (int m = 0; m < members_; ++m) {
     double seconds = 0;
     bool reused = false;
@@ -208,8 +208,10 @@ Evaluation Evaluator::run(const std::string& stage, const Material& material, Te
     e.members.push_back(run_member(m, member_keys[static_cast<std::size_t>(m)], stage, material, kind, stop_after_peak,
                                    seconds, reused));
     e.wall_seconds += seconds;
-    e.reused = e.reused && reused;
+    any_run = true;
+    all_read_back = all_read_back && reused;
   }
+  e.reused = any_run && all_read_back;
   e.measured = ensemble_mean(e.members);
   done_.push_back(std::move(e));
   return done_.back();

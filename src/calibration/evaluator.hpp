@@ -35,7 +35,7 @@ struct Evaluation {
   std::vector<Measured> members;         // each seed's result (measured: their mean)
 };
 
-// The cap on the number of tests was reached.
+// The cap on the number of evaluations (parameter sets, calibration.max_runs) was reached.
 class RunCapReached : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -57,7 +57,8 @@ class Evaluator {
   int packing_count() const { return static_cast<int>(packings_.size()); }
   const std::vector<std::uint64_t>& seeds() const { return seeds_; }
 
-  // Runs (or reads back) the test of `kind` with `material`; throws RunCapReached beyond max_runs.
+  // Runs (or reads back) the test of `kind` with `material` on each member packing and returns their
+  // mean; throws RunCapReached beyond max_runs evaluations.
   // `stop_after_peak`: stop a compression test once its stress falls below this fraction of the
   // peak (0.9: the peak is passed, D0.5 not reached), instead of the case's post_peak_stress_ratio.
   Evaluation run(const std::string& stage, const Material& material, TestKind kind,

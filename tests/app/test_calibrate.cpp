@@ -114,6 +114,20 @@ TEST(CalibrateCommand, AnEnsembleFitsTheMeanOverTheSeeds) {
   EXPECT_TRUE(k["sd"]["young_modulus"].is_null());
 }
 
+// A calibration stopped by its cap in the first phase has results of the first seed only, and says so.
+TEST(CalibrateCommand, AnEnsembleStoppedInItsFirstPhaseNamesTheFirstSeedOnly) {
+  TempDir dir;
+  write(dir.path() / "tiny.yaml", tiny_case);
+  const CliRun r = run_cdem(dir.path(), "calibrate tiny.yaml -q -o out --threads 1 --set \"calibration.stages=[elastic]\" "
+                                        "--set calibration.seeds=3 --set calibration.max_runs=4");
+  EXPECT_EQ(r.status, 1) << describe(r);
+  EXPECT_NE(r.err.find("calibration.max_runs = 4 evaluations reached"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "out/calibration.json"));
+  EXPECT_FALSE(j["converged"].get<bool>());
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({1}));
+  for (const auto& e : j["evaluations"]) EXPECT_EQ(e["member_keys"].size(), 1u);
+}
+
 TEST(CalibrateCommand, BadCalibrationKeysNameThemselves) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);
