@@ -30,11 +30,12 @@ if [ "$sanitize" = 1 ]; then
   # (38 -> 16 s for tests/app/test_run.cpp), and the build is most of this pass.
   config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DCDEM_SANITIZE=ON
           -DCDEM_BENCHMARKS=OFF -DCDEM_PHYSICS_TESTS=OFF -DCDEM_WERROR=ON -DCDEM_MPI=OFF)
-  # Three end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
-  # threads, a calibration that cannot reach its target, an elastic test at two rates): minutes of
-  # this pass for code the other tests here already run under the sanitizers. The Release pass runs them.
+  # Five end-to-end tests repeat whole runs only to compare their numbers (a calibration on 1 and 2
+  # threads, a calibration that cannot reach its target, two ensemble calibrations against their members,
+  # an elastic test at two rates): minutes of this pass for code the other tests here already run
+  # under the sanitizers (the ensemble's timed out at 600 s here). The Release pass runs them.
   ctest_args=(-LE physics
-              -E '^(CalibrateCommand\.TheThreadCountDoesNotChangeTheParameters|CalibrateCommand\.AnUnreachablePoissonRatioGivesTheRangeReached|RunCommand\.AnElasticTestRunTooFastIsFlagged)$'
+              -E '^(CalibrateCommand\.TheThreadCountDoesNotChangeTheParameters|CalibrateCommand\.AnUnreachablePoissonRatioGivesTheRangeReached|CalibrateCommand\.AnEnsembleFitsTheMeanOverTheSeeds|CalibrateCommand\.AnEnsembleStoppedInItsFirstPhaseNamesTheFirstSeedOnly|RunCommand\.AnElasticTestRunTooFastIsFlagged)$'
               "${ctest_args[@]}")
   # Any error aborts the process with a report (the build already has -fno-sanitize-recover=all).
   export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1}"
