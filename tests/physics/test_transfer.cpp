@@ -6,6 +6,8 @@
 // scatter between two seeds (at least 3 %), and the same elastic modulus within 3 %. The exact grid
 // with the paper's bare skin (mesh_jitter 0, skin bare) is printed beside it: its ft moved by
 // +18 % from 4 to 7 tets per width on the reference prism (docs/paper-reproduction.md, Table 7).
+// Measured on 2026-12-22: the default +0.9 % (3 813 and 15 483 DEs; seed scatter 0.6 %, so the
+// tolerance is 3 %), the exact grid with the bare skin +6.7 %, which would fail.
 #include <gtest/gtest.h>
 
 #include <algorithm>
