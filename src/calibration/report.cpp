@@ -23,37 +23,30 @@ struct Row {
 std::vector<Row> rows(const CalibrationRecord& r) {
   const CalibrationOutcome& o = r.outcome;
   const CalibrationConfig& cfg = r.c.calibration;
-  auto from = [](const std::optional<Measured>& m, auto field) -> std::optional<double> {
-    if (!m) return std::nullopt;
-    return field(*m);
+  // A quantity of a test and its sd over the seeds: Measured and MeasuredSpread name their fields alike.
+  struct Value {
+    std::optional<double> achieved, sd;
   };
-  const auto spread = [](const std::optional<Measured>& m, auto field) -> std::optional<double> {
-    if (!m || !m->spread) return std::nullopt;
-    return field(*m->spread);
+  const auto pick = [](const std::optional<Measured>& m, auto field) -> Value {
+    if (!m) return {};
+    return {field(*m), m->spread ? field(*m->spread) : std::nullopt};
   };
-  const auto E = from(o.elastic, [](const Measured& m) -> std::optional<double> { return m.young_modulus; });
-  const auto nu = from(o.elastic, [](const Measured& m) -> std::optional<double> { return m.poisson_ratio; });
-  const auto fc = from(o.compression, [](const Measured& m) -> std::optional<double> { return m.peak_stress; });
-  const auto ft = from(o.tension, [](const Measured& m) -> std::optional<double> { return m.peak_stress; });
-  const auto gf = from(o.tension, [](const Measured& m) { return m.fracture_energy; });
-  const auto d05 = from(o.compression, [](const Measured& m) { return m.ductility_D05; });
-  const auto eps = from(o.compression, [](const Measured& m) -> std::optional<double> { return m.peak_strain; });
-  using S = MeasuredSpread;
-  const auto sd_E = spread(o.elastic, [](const S& s) -> std::optional<double> { return s.young_modulus; });
-  const auto sd_nu = spread(o.elastic, [](const S& s) -> std::optional<double> { return s.poisson_ratio; });
-  const auto sd_fc = spread(o.compression, [](const S& s) -> std::optional<double> { return s.peak_stress; });
-  const auto sd_ft = spread(o.tension, [](const S& s) -> std::optional<double> { return s.peak_stress; });
-  const auto sd_gf = spread(o.tension, [](const S& s) { return s.fracture_energy; });
-  const auto sd_d05 = spread(o.compression, [](const S& s) { return s.ductility_D05; });
-  const auto sd_eps = spread(o.compression, [](const S& s) -> std::optional<double> { return s.peak_strain; });
+  const auto E = pick(o.elastic, [](const auto& m) -> std::optional<double> { return m.young_modulus; });
+  const auto nu = pick(o.elastic, [](const auto& m) -> std::optional<double> { return m.poisson_ratio; });
+  const auto fc = pick(o.compression, [](const auto& m) -> std::optional<double> { return m.peak_stress; });
+  const auto ft = pick(o.tension, [](const auto& m) -> std::optional<double> { return m.peak_stress; });
+  const auto gf = pick(o.tension, [](const auto& m) { return m.fracture_energy; });
+  const auto d05 = pick(o.compression, [](const auto& m) { return m.ductility_D05; });
+  const auto eps = pick(o.compression, [](const auto& m) -> std::optional<double> { return m.peak_strain; });
   const CalibrationTargets& t = r.targets;
-  return {{"young_modulus", "E (GPa)", 1e-9, t.young_modulus, E, cfg.tolerance_young_modulus, sd_E},
-          {"poisson_ratio", "ν", 1, t.poisson_ratio, nu, cfg.tolerance_poisson_ratio, sd_nu},
-          {"compressive_strength", "fc (MPa)", 1e-6, t.compressive_strength, fc, cfg.tolerance_compressive_strength, sd_fc},
-          {"tensile_strength", "ft (MPa)", 1e-6, t.tensile_strength, ft, cfg.tolerance_tensile_strength, sd_ft},
-          {"fracture_energy", "G_F (J/m²)", 1, t.fracture_energy, gf, cfg.tolerance_fracture_energy, sd_gf},
-          {"ductility_D05", "D0.5 (1e-3)", 1e3, t.ductility_D05, d05, cfg.tolerance_ductility_D05, sd_d05},
-          {"peak_strain", "compression peak strain (1e-3)", 1e3, t.peak_strain, eps, 0, sd_eps}};
+  return {{"young_modulus", "E (GPa)", 1e-9, t.young_modulus, E.achieved, cfg.tolerance_young_modulus, E.sd},
+          {"poisson_ratio", "ν", 1, t.poisson_ratio, nu.achieved, cfg.tolerance_poisson_ratio, nu.sd},
+          {"compressive_strength", "fc (MPa)", 1e-6, t.compressive_strength, fc.achieved, cfg.tolerance_compressive_strength,
+           fc.sd},
+          {"tensile_strength", "ft (MPa)", 1e-6, t.tensile_strength, ft.achieved, cfg.tolerance_tensile_strength, ft.sd},
+          {"fracture_energy", "G_F (J/m²)", 1, t.fracture_energy, gf.achieved, cfg.tolerance_fracture_energy, gf.sd},
+          {"ductility_D05", "D0.5 (1e-3)", 1e3, t.ductility_D05, d05.achieved, cfg.tolerance_ductility_D05, d05.sd},
+          {"peak_strain", "compression peak strain (1e-3)", 1e3, t.peak_strain, eps.achieved, 0, eps.sd}};
 }
 
 // "0.203 (0.7 %)": the sd in the row's unit and relative to the achieved value.
