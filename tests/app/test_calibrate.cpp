@@ -35,6 +35,11 @@ output:
 
 void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
+// The elastic stage alone on the tiny case, with tolerances its few hundred DEs can meet.
+const std::string elastic_calibration = "calibrate tiny.yaml -q --set \"calibration.stages=[elastic]\" "
+                                        "--set calibration.tolerance.poisson_ratio=0.05 "
+                                        "--set calibration.tolerance.young_modulus=0.05";
+
 TEST(CalibrateCommand, MissingTargetsAreNamedBeforeAnyTest) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);
@@ -62,8 +67,7 @@ TEST(CalibrateCommand, AnUnreachablePoissonRatioGivesTheRangeReached) {
 TEST(CalibrateCommand, TheThreadCountDoesNotChangeTheParameters) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);
-  const std::string args = "calibrate tiny.yaml -q --set \"calibration.stages=[elastic]\" "
-                           "--set calibration.tolerance.poisson_ratio=0.05 --set calibration.tolerance.young_modulus=0.05";
+  const std::string& args = elastic_calibration;
   const CliRun one = run_cdem(dir.path(), args + " -o one --threads 1");
   ASSERT_EQ(one.status, 0) << describe(one);
   const CliRun two = run_cdem(dir.path(), args + " -o two --threads 2");
@@ -85,8 +89,7 @@ TEST(CalibrateCommand, TheThreadCountDoesNotChangeTheParameters) {
 TEST(CalibrateCommand, AnEnsembleFitsTheMeanOverTheSeeds) {
   TempDir dir;
   write(dir.path() / "tiny.yaml", tiny_case);
-  const std::string args = "calibrate tiny.yaml -q --threads 1 --set \"calibration.stages=[elastic]\" --set calibration.seeds=3 "
-                           "--set calibration.tolerance.poisson_ratio=0.05 --set calibration.tolerance.young_modulus=0.05";
+  const std::string args = elastic_calibration + " --threads 1 --set calibration.seeds=3";
   const CliRun r = run_cdem(dir.path(), args + " -o three");
   ASSERT_EQ(r.status, 0) << describe(r);
   const auto j = nlohmann::json::parse(read_text(dir.path() / "three/calibration.json"));
