@@ -24,5 +24,6 @@ material:
 test:
   type: compression
   strain_rate: 0.1
+  platen_lateral: free         # linked end layers: the load of the recorded speed figures
 solver:
   local_damping: 0.2

@@ -20,3 +20,4 @@ material:
 test:
   type: compression
   strain_rate: 0.1
+  platen_lateral: free         # linked end layers: the load of the recorded speed figures

@@ -29,6 +29,7 @@ test:
   type: [elastic, compression, tension]  # elastic: E and nu below any rolling plasticity
   strain_rate: 0.5             # compression, 1/s (README "Quasi-static rate")
   strain_rate_tension: 0.05
+  platen_lateral: free         # a linked layer of DEs, as in the paper (the default, frictionless, is beyond it)
   stop: {post_peak_stress_ratio: 0.3, max_strain: 0.01}
 targets:                       # measured (Table 3; D0.5 from Table 6)
   young_modulus: 30e9

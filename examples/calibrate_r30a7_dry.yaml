@@ -7,6 +7,8 @@ specimen:
   shape: box
   size: [0.45, 0.20, 0.20]
   tets_per_width: 4
+  mesh_jitter: 0.15             # the defaults, written out so that the calibrated case keeps them
+  skin: linked
 material:
   young_modulus: 26e9
   poisson_ratio: 0.16
@@ -20,6 +22,7 @@ material:
 test:
   strain_rate: 0.5             # compression, 1/s
   strain_rate_tension: 0.05
+  platen_lateral: frictionless # the default, written out (so is the packing above)
   stop: {post_peak_stress_ratio: 0.3, post_peak_stress_ratio_tension: 0.1, max_strain: 0.01}
 targets:
   young_modulus: 26e9

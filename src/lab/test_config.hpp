@@ -13,11 +13,13 @@
 
 namespace cdem {
 
-// The platens' lateral condition: free (lubricated) or fixed (lateral translation and rotation held).
-enum class PlatenLateral : std::uint8_t { free, fixed };
+// The platens' lateral condition (docs/model.md 2 "Platens"): frictionless (each platen DE slides on
+// its own: the platen DEs are not linked to each other), free (a linked layer of DEs free to slide
+// and rotate) or fixed (lateral translation and rotation held).
+enum class PlatenLateral : std::uint8_t { free, fixed, frictionless };
 template <>
 struct EnumNames<PlatenLateral> {
-  static constexpr std::array<std::string_view, 2> names = {"free", "fixed"};
+  static constexpr std::array<std::string_view, 3> names = {"free", "fixed", "frictionless"};
 };
 
 struct TestConfig {
@@ -28,7 +30,7 @@ struct TestConfig {
                                                   // over its fit window (lab/uniaxial_setup.hpp)
   double ramp_strain = 1.0e-5;                    // platen speed ramped from 0 over this axial strain
   bool initial_velocity_field = true;             // start the DEs on the linear velocity profile (as YADE setSpeeds)
-  PlatenLateral platen_lateral = PlatenLateral::free;
+  PlatenLateral platen_lateral = PlatenLateral::frictionless;
   double post_peak_stress_ratio = 0.3;            // stop when stress < ratio * peak after the peak
   std::optional<double> post_peak_stress_ratio_tension;  // the tension test's, when it differs
   double max_strain = 0.01;                       // stop at this axial strain

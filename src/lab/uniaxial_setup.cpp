@@ -59,12 +59,18 @@ Simulation uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirectio
   const std::shared_ptr<const InteractionModel> model = make_interaction_model(c.material);
   Domain domain;
   if (ranks && ranks->size() > 1) domain = Domain::bisected(ranks, a.spheres.centre);
-  const auto held = [&](const std::array<std::uint32_t, 2>& l) { return domain.owns(l[0]) || domain.owns(l[1]); };
+  // A frictionless platen is a set of pistons: its DEs are not linked to each other, so that the
+  // layer, which is not strained along x, cannot hold back the specimen's lateral expansion.
+  const bool pistons = c.test.platen_lateral == PlatenLateral::frictionless;
+  const auto kept = [&](const std::array<std::uint32_t, 2>& l) {
+    const bool within_a_platen = a.group[l[0]] != 0 && a.group[l[0]] == a.group[l[1]];
+    return (domain.owns(l[0]) || domain.owns(l[1])) && !(pistons && within_a_platen);  // owns: another rank's never held here
+  };
   InteractionList links(model->layout());
-  links.reserve(static_cast<std::size_t>(std::count_if(a.links.begin(), a.links.end(), held)));  // no slack
+  links.reserve(static_cast<std::size_t>(std::count_if(a.links.begin(), a.links.end(), kept)));  // no slack
   for (std::size_t k = 0; k < a.links.size(); ++k) {
     const std::uint32_t i = a.links[k][0], j = a.links[k][1];
-    if (!held(a.links[k])) continue;  // another rank's: never held here (memory)
+    if (!kept(a.links[k])) continue;
     model->add_link(links, i, j, a.spheres.radius[i], a.spheres.radius[j], a.link_distance[k]);
   }
   if (consumed) release_links(*consumed);

@@ -31,6 +31,30 @@ TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {
   EXPECT_NEAR(g.area * (a.box_max.x - a.box_min.x), a.specimen_volume, 1e-15);
 }
 
+// A frictionless platen is pistons: the links between two DEs of one platen are dropped, every
+// other link is kept (those between the platens and the specimen carry the load); a free platen
+// keeps them all.
+TEST(LabUniaxial, FrictionlessPlatensAreNotLinkedWithinThemselves) {
+  Case c;
+  c.specimen.platen_thickness = 0.015;
+  const Assembly a = small_prism(0.015);
+  std::size_t within = 0, to_specimen = 0;
+  for (const auto& [i, j] : a.links) {
+    within += a.group[i] != 0 && a.group[i] == a.group[j];
+    to_specimen += (a.group[i] == 0) != (a.group[j] == 0);
+  }
+  ASSERT_GT(within, 0u);
+  ASSERT_GT(to_specimen, 0u);
+  EXPECT_EQ(c.test.platen_lateral, PlatenLateral::frictionless);  // the default
+  Simulation frictionless = make_uniaxial_simulation(a, c, LoadDirection::compression, 0.1);
+  EXPECT_EQ(frictionless.link_count(), a.links.size() - within);
+  EXPECT_FALSE(frictionless.groups()[0].prescribe[1]);
+  c.test.platen_lateral = PlatenLateral::free;
+  Simulation free = make_uniaxial_simulation(a, c, LoadDirection::compression, 0.1);
+  EXPECT_EQ(free.link_count(), a.links.size());
+  EXPECT_FALSE(free.groups()[0].prescribe[1]);
+}
+
 // The bench's solver takes the assembly apart as it builds itself: the same solver, step for
 // step, with nothing of the assembly left behind.
 TEST(LabUniaxial, ASolverFromAConsumedAssemblyIsTheSame) {
@@ -43,7 +67,7 @@ TEST(LabUniaxial, ASolverFromAConsumedAssemblyIsTheSame) {
   Simulation consumed = make_uniaxial_simulation(std::move(taken), c, LoadDirection::compression, c.test.strain_rate);
   EXPECT_EQ(taken.spheres.size() + taken.links.size() + taken.link_distance.size() + taken.group.size(), 0u);
   ASSERT_GT(a.links.size(), 0u);
-  EXPECT_EQ(consumed.link_count(), a.links.size());
+  EXPECT_EQ(consumed.link_count(), kept.link_count());
   EXPECT_EQ(consumed.time_step(), kept.time_step());
   kept.run(50);
   consumed.run(50);

@@ -67,5 +67,36 @@ TEST(Transfer, TheDefaultSpecimenGivesTheSameStrengthAtTwoResolutions) {
   EXPECT_NEAR(fine.young_modulus / coarse.young_modulus, 1.0, 0.03);
 }
 
+// The platens' lateral restraint reaches a larger share of a squat specimen: the paper's Table 2
+// specimens with H = 0.25 m lost 7-8 % of their Poisson ratio with linked (`free`) platens, and kept
+// it within 2 % with frictionless ones (docs/transfer.md "Size and shape"). Here the same on the
+// small prism (0.20 x 0.10 x 0.10 m) and a squat slab (0.10 x 0.20 x 0.20 m), at the reference element
+// size. Measured on 2026-12-22 (seed 1): nu 0.2138 / 0.2238 on the prism and 0.1965 / 0.2351 on the
+// slab (free / frictionless), so frictionless raises nu by x1.05 on the prism and x1.20 on the slab.
+double elastic_poisson_ratio(const std::string& size, const std::string& platens) {
+  flush_subnormals_to_zero();
+  const Case c = load_case(small_case, {"output.progress_every_seconds=0", "test.type=[elastic]",
+                                        "specimen.size=" + size, "test.platen_lateral=" + platens});
+  const SpecimenBuild b = build_specimen(c);
+  UniaxialTest test(b.assembly, c, TestKind::elastic);
+  while (!test.advance(1000000, {})) {
+  }
+  const double nu = test.result().poisson_ratio;
+  std::printf("  %s, %s platens: %zu DEs, nu %.4f\n", size.c_str(), platens.c_str(), b.assembly.spheres.size(), nu);
+  return nu;
+}
+
+TEST(Transfer, FrictionlessPlatensFreeASquatSpecimenMoreThanASlenderOne) {
+  const double prism_free = elastic_poisson_ratio("[0.2,0.1,0.1]", "free");
+  const double prism = elastic_poisson_ratio("[0.2,0.1,0.1]", "frictionless");
+  const double slab_free = elastic_poisson_ratio("[0.1,0.2,0.2]", "free");
+  const double slab = elastic_poisson_ratio("[0.1,0.2,0.2]", "frictionless");
+  // Removing the restraint raises nu, and more where the platens are closer to the whole gauge.
+  EXPECT_GT(prism / prism_free, 1.0);
+  EXPECT_GT(slab / slab_free, prism / prism_free + 0.08);
+  // The slab's nu then lies nearer the prism's than with linked platens.
+  EXPECT_LT(std::abs(slab / prism - 1), std::abs(slab_free / prism_free - 1));
+}
+
 }  // namespace
 }  // namespace cdem
