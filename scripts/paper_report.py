@@ -498,7 +498,7 @@ def main(runs, out_md, figures):
     md = ["# The paper's tables and figures, reproduced\n",
           f"Written by `scripts/reproduce-paper.sh` (commit {commit}, {datetime.date.today().isoformat()}) from the runs "
           f"in `{runs}`. Every run uses the paper's own parameters on cdem's packing (the reference prism "
-          "0.45 x 0.20 x 0.20 m, 4 tetrahedra per width, Z = 12 over the interior DEs, lubricated platens); "
+          "0.45 x 0.20 x 0.20 m, 4 tetrahedra per width, Z = 12 over the interior DEs, linked DE platens free to slide, `platen_lateral: free`); "
           "nothing is tuned here. The errors of cdem are signed, relative to the measured values (Table 3); "
           "the paper's are unsigned, as printed.\n"]
     reference = table1(runs, md)
