@@ -93,7 +93,7 @@ Simulation uniaxial_simulation(const Assembly& a, const LabCase& c, LoadDirectio
   const bool fixed = c.test.platen_lateral == PlatenLateral::fixed;  // a rough platen: no lateral slip, no rotation
   for (VelocityGroup* g : {&low, &high}) {
     g->prescribe[1] = g->prescribe[2] = fixed;
-    g->fix_rotation = fixed;
+    g->fix_rotation = fixed || pistons;  // a piston that rolled would leave its few links as the weak plane in tension
   }
   return Simulation(std::move(p), std::move(links), c.material, options, {low, high}, std::move(domain));
 }

@@ -32,8 +32,8 @@ TEST(LabUniaxial, PlatensMoveTowardEachOtherInCompressionAndApartInTension) {
 }
 
 // A frictionless platen is pistons: the links between two DEs of one platen are dropped, every
-// other link is kept (those between the platens and the specimen carry the load); a free platen
-// keeps them all.
+// other link is kept (those between the platens and the specimen carry the load), and the pistons
+// slide without rolling; a free platen keeps every link and lets its DEs roll.
 TEST(LabUniaxial, FrictionlessPlatensAreNotLinkedWithinThemselves) {
   Case c;
   c.specimen.platen_thickness = 0.015;
@@ -49,10 +49,12 @@ TEST(LabUniaxial, FrictionlessPlatensAreNotLinkedWithinThemselves) {
   Simulation frictionless = make_uniaxial_simulation(a, c, LoadDirection::compression, 0.1);
   EXPECT_EQ(frictionless.link_count(), a.links.size() - within);
   EXPECT_FALSE(frictionless.groups()[0].prescribe[1]);
+  EXPECT_TRUE(frictionless.groups()[0].fix_rotation);  // pistons slide but do not roll
   c.test.platen_lateral = PlatenLateral::free;
   Simulation free = make_uniaxial_simulation(a, c, LoadDirection::compression, 0.1);
   EXPECT_EQ(free.link_count(), a.links.size());
   EXPECT_FALSE(free.groups()[0].prescribe[1]);
+  EXPECT_FALSE(free.groups()[0].fix_rotation);
 }
 
 // The bench's solver takes the assembly apart as it builds itself: the same solver, step for

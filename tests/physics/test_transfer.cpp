@@ -71,8 +71,8 @@ TEST(Transfer, TheDefaultSpecimenGivesTheSameStrengthAtTwoResolutions) {
 // specimens with H = 0.25 m lost 7-8 % of their Poisson ratio with linked (`free`) platens, and kept
 // it within 2 % with frictionless ones (docs/transfer.md "Size and shape"). Here the same on the
 // small prism (0.20 x 0.10 x 0.10 m) and a squat slab (0.10 x 0.20 x 0.20 m), at the reference element
-// size. Measured on 2026-12-22 (seed 1): nu 0.2138 / 0.2238 on the prism and 0.1965 / 0.2351 on the
-// slab (free / frictionless), so frictionless raises nu by x1.05 on the prism and x1.20 on the slab.
+// size. Measured on 2026-12-22 (seed 1): nu 0.2138 / 0.2240 on the prism and 0.1965 / 0.2347 on the
+// slab (free / frictionless), so frictionless raises nu by x1.05 on the prism and x1.19 on the slab.
 double elastic_poisson_ratio(const std::string& size, const std::string& platens) {
   flush_subnormals_to_zero();
   const Case c = load_case(small_case, {"output.progress_every_seconds=0", "test.type=[elastic]",

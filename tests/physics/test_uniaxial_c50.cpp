@@ -267,7 +267,7 @@ AffineEstimate affine_estimate(const Assembly& a, const std::vector<InteractionC
 // the links (energy Kn (Delta.n)^2 / 2 + Ks |Delta_t|^2 / 2, Delta the relative displacement of the
 // contact point, with the half-gap lever arms of docs/model.md 1.1: Delta = uB - uA + rb n x thB + ra n x thA),
 // every DE free in translation and rotation except the platen DEs' axial translation, held at +-eps L / 2
-// as the platens are (lateral motion and rotation free). Solved directly (sparse LDL^T), with a 1e-12
+// as `free` platens are (linked, lateral motion and rotation free; the test below runs them). Solved directly (sparse LDL^T), with a 1e-12
 // relative diagonal shift for the three rigid motions the platens leave free (lateral translations,
 // turn about x), against which the load is balanced. E_static is the platen force over the section
 // per platen strain, nu_static the lateral strain of the same interior fit the lab uses.
@@ -403,7 +403,7 @@ void expect_affine_relation(const LabRun& r, bool bound_applies) {
 }
 
 TEST(UniaxialPhysics, ElasticModulusIsBelowTheAffineBoundAndIsTheStaticNetworksWithoutTheMtl) {
-  const LabRun& r = run(TestKind::elastic, no_mtl);
+  const LabRun& r = run(TestKind::elastic, {"material.mtl.enabled=false", "test.platen_lateral=free"});
   expect_affine_relation(r, true);
   const StaticSolution s = static_solution(r.assembly, r.constants, r.platen_thickness);
   const AffineEstimate e = affine_estimate(r.assembly, r.constants, r.platen_thickness);
