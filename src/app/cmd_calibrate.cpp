@@ -132,6 +132,9 @@ void run_calibration(const CalibrateOptions& o) {
              "report.md\n", ev.evaluations().size(), tests, wall, o.out_dir);
   if (bad_input) throw InputError(failure);
   if (!failure.empty()) throw RunError(failure);
+  if (!outcome.converged && outcome.finished)
+    throw RunError(fmt::format("{}; the parameters reached are in {}/calibration.json and calibrated.yaml (loosen "
+                               "calibration.tolerance, or calibrate again from calibrated.yaml)", outcome.stopped, o.out_dir));
   if (!outcome.converged)
     throw RunError(fmt::format("{}; the best point so far is in {}/calibration.json (continue with --resume after raising "
                                "calibration.max_runs)", outcome.stopped, o.out_dir));

@@ -45,6 +45,39 @@ CalibrationTargets calibration_targets(const Case& c) {
 
 namespace {
 
+bool within(double value, double target, double tolerance);
+
+}  // namespace
+
+std::vector<std::string> targets_missed(const std::vector<std::string>& stages, const CalibrationTargets& t,
+                                        const CalibrationConfig& tol, const std::optional<Measured>& elastic,
+                                        const std::optional<Measured>& compression,
+                                        const std::optional<Measured>& tension) {
+  const auto has = [&](const char* s) { return std::find(stages.begin(), stages.end(), s) != stages.end(); };
+  std::vector<std::string> missed;
+  const auto check = [&](const char* name, std::optional<double> value, double target, double tolerance) {
+    if (!value || target == 0 || within(*value, target, tolerance)) return;
+    missed.push_back(fmt::format("{} {:.4g} ({:+.2f} %, tolerance {:g} %)", name, *value, 100 * (*value - target) / target,
+                                 100 * tolerance));
+  };
+  if (has("elastic") && elastic) {
+    check("E", elastic->young_modulus, t.young_modulus, tol.tolerance_young_modulus);
+    check("nu", elastic->poisson_ratio, t.poisson_ratio, tol.tolerance_poisson_ratio);
+  }
+  if (has("strength") || has("ductility")) {
+    if (tension) {
+      check("ft", tension->peak_stress, t.tensile_strength, tol.tolerance_tensile_strength);
+      check("G_F", tension->fracture_energy, t.fracture_energy, tol.tolerance_fracture_energy);
+    }
+    if (compression) check("fc", compression->peak_stress, t.compressive_strength, tol.tolerance_compressive_strength);
+  }
+  if (has("ductility") && compression && t.ductility_D05)
+    check("D0.5", compression->ductility_D05, *t.ductility_D05, tol.tolerance_ductility_D05);
+  return missed;
+}
+
+namespace {
+
 std::string signed_error(double value, double target) { return fmt::format("{:+.2f} %", 100 * (value - target) / target); }
 
 bool within(double value, double target, double tolerance) { return std::abs(value - target) <= tolerance * std::abs(target); }
@@ -76,7 +109,7 @@ class Calibration {
         test("final", TestKind::compression, strength_parameters());
         test("final", TestKind::tension, strength_parameters());
       }
-      out_.converged = true;
+      out_.finished = true;
     } catch (const RunCapReached& e) {
       out_.stopped = e.what();
       // m_ may hold a value the cap stopped before testing: end on the last tested point.
@@ -90,6 +123,15 @@ class Calibration {
       if (material_json(e.material) != final_material || e.stop_after_peak || e.measured.members != ev_.members()) continue;
       (e.kind == TestKind::elastic ? out_.elastic : e.kind == TestKind::compression ? out_.compression : out_.tension) =
           e.measured;
+    }
+    if (out_.finished) {
+      // A later stage may move what an earlier one met (the ductility stage's eta and C0 move G_F).
+      const std::vector<std::string> missed =
+          targets_missed(cfg_.stages, t_, cfg_, out_.elastic, out_.compression, out_.tension);
+      out_.converged = missed.empty();
+      if (!missed.empty())
+        out_.stopped = fmt::format("the final tests miss {}: a later stage moved what an earlier one had met",
+                                   fmt::join(missed, ", "));
     }
     return out_;
   }
@@ -349,7 +391,7 @@ CalibrationOutcome calibrate(Evaluator& evaluator, const CalibrationTargets& tar
   evaluator.use_members(1);
   log(fmt::format("calibrate: phase 1 of 2: the first seed ({}) alone", evaluator.seeds().front()));
   CalibrationOutcome first = Calibration(evaluator, targets, log).run();
-  if (!first.converged) return first;
+  if (!first.finished) return first;  // the cap stopped it; a point that only misses a tolerance goes on
   evaluator.use_members(packings);
   log(fmt::format("calibrate: phase 2 of 2: the mean over the seeds {} from phase 1's point",
                   fmt::join(evaluator.seeds(), ", ")));

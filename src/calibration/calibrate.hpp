@@ -35,10 +35,19 @@ struct CalibrationOutcome {
   MicroMacroFit elastic_fit;  // of the identification tests
   std::vector<StiffnessRatioPoint> identification;
   std::optional<Measured> elastic, compression, tension;  // the tests at the final parameters
-  bool converged = false;
+  bool converged = false;   // every stage ran to its end and the final tests meet every target in tolerance
+  bool finished = false;    // every stage ran to its end (converged or not)
   std::string stopped;      // why it stopped before convergence (empty when converged)
   int members = 1;          // packings (the first ones) whose mean the results above are
 };
+
+// The targets the stages calibrate that the final tests miss by more than their tolerance, one
+// "quantity value (error, tolerance)" each: elastic E and nu; strength ft, G_F, fc; ductility D0.5.
+// A test absent from the final ones is not checked.
+std::vector<std::string> targets_missed(const std::vector<std::string>& stages, const CalibrationTargets& targets,
+                                        const CalibrationConfig& tolerances, const std::optional<Measured>& elastic,
+                                        const std::optional<Measured>& compression,
+                                        const std::optional<Measured>& tension);
 
 // One line per evaluation (stage, parameters, result, error, time), for the progress on stderr.
 using CalibrationLog = std::function<void(const std::string&)>;

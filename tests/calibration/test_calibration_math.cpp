@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "calibration/calibrate.hpp"
 #include "calibration/elastic_identification.hpp"
 #include "calibration/monotone_root.hpp"
 #include "core/error.hpp"
@@ -115,6 +116,37 @@ TEST(MonotoneRoot, StopsAtTheEvaluationCapWithTheBestPoint) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.samples.size(), 3u);
   for (const RootSample& s : r.samples) EXPECT_LE(std::abs(r.best.y - 10), std::abs(s.y - 10));
+}
+
+// The final check of a calibration: a target that a later stage moved past its tolerance is named
+// (R30A7 wet once ended with G_F +11.9 % against 10 % and said converged), one within is not, and
+// a stage not run checks nothing.
+TEST(CalibrationOutcome, TheFinalTestsNameEachTargetOutsideItsTolerance) {
+  CalibrationTargets t;
+  t.young_modulus = 30e9, t.poisson_ratio = 0.2, t.compressive_strength = 67e6, t.tensile_strength = 4.7e6;
+  t.fracture_energy = 150, t.ductility_D05 = 1.45e-3;
+  const CalibrationConfig tol;  // 1 % on E, nu, fc, ft; 10 % on G_F and D0.5
+  Measured elastic, compression, tension;
+  elastic.young_modulus = 30.2e9, elastic.poisson_ratio = 0.2;    // +0.67 %: within
+  compression.peak_stress = 67.5e6, compression.ductility_D05 = 1.3e-3;  // fc +0.75 %, D0.5 -10.3 %
+  tension.peak_stress = 4.7e6, tension.fracture_energy = 150 * 1.119;    // G_F +11.9 %
+  const std::vector<std::string> all = {"elastic", "strength", "ductility"};
+  const auto missed = targets_missed(all, t, tol, elastic, compression, tension);
+  ASSERT_EQ(missed.size(), 2u);
+  EXPECT_NE(missed[0].find("G_F"), std::string::npos);
+  EXPECT_NE(missed[0].find("+11.90 %"), std::string::npos);
+  EXPECT_NE(missed[1].find("D0.5"), std::string::npos);
+  // Without the ductility stage D0.5 is not a calibrated target.
+  EXPECT_EQ(targets_missed({"elastic", "strength"}, t, tol, elastic, compression, tension).size(), 1u);
+  // Within every tolerance: nothing missed.
+  tension.fracture_energy = 150 * 1.09;
+  compression.ductility_D05 = 1.45e-3 * 0.95;
+  EXPECT_TRUE(targets_missed(all, t, tol, elastic, compression, tension).empty());
+  // The elastic stage alone checks E and nu only, and each by its own tolerance.
+  elastic.poisson_ratio = 0.2 * 1.011;
+  const auto nu = targets_missed({"elastic"}, t, tol, elastic, std::nullopt, std::nullopt);
+  ASSERT_EQ(nu.size(), 1u);
+  EXPECT_EQ(nu[0].rfind("nu ", 0), 0u);
 }
 
 }  // namespace
