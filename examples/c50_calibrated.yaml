@@ -1,39 +1,45 @@
-# C50 calibrated on the reference prism (0.45 x 0.20 x 0.20 m, 4 tets per width, the default jittered grid and
-# linked skin), over the packings of the seeds 1, 2, 3 (calibration.seeds: their mean fitted), with the local
-# parameters identified by cdem calibrate for the Table 3 targets (fc 67, ft 4.7 MPa, E 30 GPa, nu 0.2), the
-# fib Model Code 2010 fracture energy and the Table 6 D0.5 (1.45e-3). The main job runs it. Regenerate it:
-#   build/cdem calibrate examples/calibrate_c50.yaml -o out/calibrate_c50 --threads 2
-#   cp out/calibrate_c50/calibrated.yaml examples/c50_calibrated.yaml   (then put this header back)
-# (33 parameter sets, 25 on seed 1 then 8 on the three seeds, 2026-12-22). Means over seeds 1-3 and their sd:
-# E 30.00 GPa (sd 0.4 %), nu 0.2005 (0.5 %), fc 67.52 MPa (2.2 %), ft 4.701 MPa (2.1 %), G_F 153 J/m2 (20 %),
-# D0.5 1.58e-3 (9.8 %). This run is seed 1 (--set specimen.seed=N for another packing).
+# C50 calibrated on the reference prism (0.45 x 0.20 x 0.20 m, 4 tets per width, the default jittered grid,
+# linked skin and frictionless platens), over the packings of the seeds 1, 2, 3 (calibration.seeds: their mean
+# fitted), with the local parameters identified by cdem calibrate for the Table 3 targets (fc 67, ft 4.7 MPa,
+# E 30 GPa, nu 0.2), the fib Model Code 2010 fracture energy and the Table 6 D0.5 (1.45e-3). The main job runs it.
+# Regenerate it (the search started from an earlier calibration's T, zeta, C0 and eta, given with --set):
+#   build/cdem calibrate examples/calibrate_c50.yaml -o out/calibrate_c50 --threads 2 \
+#     --set material.tension_cutoff=3.555e6 --set material.softening=4.338 --set material.cohesion=19.17e6 \
+#     --set material.mtl.eta=11.44
+#   then copy out/calibrate_c50/calibrated.yaml here (and put this header back)
+# (40 parameter sets, 27 on seed 1 then 13 on the three, 2026-12-22). Means over seeds 1-3 and their sd:
+# E 30.00 GPa (sd 0.4 %), nu 0.2007 (0.5 %), fc 67.55 MPa (0.9 %), ft 4.704 MPa (1.9 %), G_F 146 J/m2 (14 %),
+# D0.5 1.50e-3 (10.7 %). This run is seed 1 (--set specimen.seed=N for another packing).
 # Run: build/cdem run examples/c50_calibrated.yaml -o out/c50_calibrated
 specimen:
   shape: box
   size: [0.45, 0.20, 0.20]
   tets_per_width: 4
+  mesh_jitter: 0.15
+  skin: linked
 material:
-  young_modulus: 29863469453.903233
-  poisson_ratio: 0.20217830508828702
+  young_modulus: 29800340307.326065
+  poisson_ratio: 0.20370944913835048
   density: 2400
   micro_macro:
-    alpha: 4.0356429238794753
-    beta: 3.2288253543904357
-    gamma: 5.1039777961471335
-  tension_cutoff: 3603025.6835370804
-  cohesion: 65533217.429977939
-  softening: 5.0260865349625137
+    alpha: 3.8161665457275742
+    beta: 3.0519088134204253
+    gamma: 4.9161694140130425
+  tension_cutoff: 3417444.8190037669
+  cohesion: 19287929.02683546
+  softening: 4.8956306064017721
   friction_angle_cohesive: 30
   friction_angle_contact: 30
   mtl:
     enabled: true
     beta_r: 5
-    eta: 5.113138771428571
+    eta: 9.7981061807794863
     frame: carried
   model: cohesive_mtl
 test:
   strain_rate: 0.5
   strain_rate_tension: 0.05
+  platen_lateral: frictionless
   stop: {post_peak_stress_ratio: 0.3, post_peak_stress_ratio_tension: 0.1, max_strain: 0.01}
   type: [elastic, compression, tension]
 targets:
