@@ -482,8 +482,8 @@ def transfer(md, doc=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".
     with open(doc) as f:
         lines = f.read().splitlines()
     md.append("## What transfers: Tables 1, 2 and 7 with the set calibrated on the reference prism\n")
-    md.append("From [transfer.md](transfer.md) (`scripts/transfer-study.sh`), on the default packing (jittered grid, "
-              "linked skin); the rows above use the paper's own parameters.\n")
+    md.append("From [transfer.md](transfer.md) (`scripts/transfer-study.sh`), on the defaults of 0.3 (jittered grid, "
+              "linked skin, frictionless platens); the rows above use the paper's own parameters.\n")
     for line in lines[1:]:
         md.append("#" + line if line.startswith("## ") else line)
     md.append("")
