@@ -45,7 +45,7 @@ CalibrationTargets calibration_targets(const Case& c) {
 
 namespace {
 
-bool within(double value, double target, double tolerance);
+bool within(double value, double target, double tolerance) { return std::abs(value - target) <= tolerance * std::abs(target); }
 
 }  // namespace
 
@@ -79,8 +79,6 @@ std::vector<std::string> targets_missed(const std::vector<std::string>& stages, 
 namespace {
 
 std::string signed_error(double value, double target) { return fmt::format("{:+.2f} %", 100 * (value - target) / target); }
-
-bool within(double value, double target, double tolerance) { return std::abs(value - target) <= tolerance * std::abs(target); }
 
 class Calibration {
  public:

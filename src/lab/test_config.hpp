@@ -14,8 +14,8 @@
 namespace cdem {
 
 // The platens' lateral condition (docs/model.md 2 "Platens"): frictionless (each platen DE slides on
-// its own: the platen DEs are not linked to each other), free (a linked layer of DEs free to slide
-// and rotate) or fixed (lateral translation and rotation held).
+// its own without rolling: the platen DEs are not linked to each other), free (a linked layer of DEs
+// free to slide and rotate) or fixed (lateral translation and rotation held).
 enum class PlatenLateral : std::uint8_t { free, fixed, frictionless };
 template <>
 struct EnumNames<PlatenLateral> {

@@ -35,9 +35,9 @@ double strain_rate(const LabCase& c, const Assembly& assembly, TestKind kind);
 double quasi_static_elastic_rate(const LabCase& c, double net_length, double kinetic_ratio = 1e-3);
 
 // The solver over the assembly: DE density = concrete density / compactness (docs/model.md 2), the
-// platens at +-strain_rate * net_length / 2 along x, lateral motion and rotation free (with the
-// links within a platen dropped when test.platen_lateral is frictionless, kept when free) or both held
-// (fixed): CHOICE of docs/model.md 2. ranks: the MPI
+// platens at +-strain_rate * net_length / 2 along x; by test.platen_lateral, lateral motion free with
+// the links within a platen dropped and rotation held (frictionless), lateral motion and rotation
+// free with those links kept (free), or both held (fixed): CHOICE of docs/model.md 2. ranks: the MPI
 // ranks that share it, the parts of a recursive coordinate bisection (solver/bisection.hpp); one when null.
 Simulation make_uniaxial_simulation(const Assembly& assembly, const LabCase& c, LoadDirection direction,
                                     double strain_rate, std::shared_ptr<const Communicator> ranks = nullptr);
